@@ -1,0 +1,1 @@
+"""Pure numpy/shapely geometry: angles, rigid transforms, polygons."""

@@ -1,0 +1,1 @@
+"""Local planners: pure curve maths that connect two poses (radius passed explicitly)."""

@@ -1,0 +1,230 @@
+"""Local paths as data: a start pose and constant-curvature segments that can be redrawn exactly.
+
+Every segment moves the reference point a signed distance ``direction * length`` along the heading
+while the heading changes by ``turn`` at a constant rate. That one rule covers straight lines
+(``turn == 0``), arcs of radius ``length / |turn|`` (Dubins and Reeds-Shepp words) and turns on the
+spot (``length == 0``). Holonomic robots use one ``H`` segment: a straight translation along the fixed
+world-frame ``course`` while the heading turns linearly.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+from enum import StrEnum
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from pathviz.geometry.angles import wrap_to_pi
+
+__all__ = ["Kind", "Segment", "LocalPath", "arc", "straight", "spin"]
+
+
+class Kind(StrEnum):
+    LEFT = "L"
+    RIGHT = "R"
+    STRAIGHT = "S"
+    SPIN = "T"
+    FREE = "H"
+
+
+@dataclass(frozen=True, slots=True)
+class Segment:
+    """One constant-curvature piece of a local path.
+
+    ``length`` is the distance travelled by the reference point (metres, >= 0), ``direction`` is
+    +1 forwards or -1 in reverse, ``turn`` the signed heading change (radians), and ``course`` the
+    world-frame direction of travel for ``H`` segments only.
+    """
+
+    kind: Kind
+    length: float
+    direction: int = 1
+    turn: float = 0.0
+    course: float | None = None
+
+    def to_dict(self) -> dict[str, Any]:
+        d: dict[str, Any] = {
+            "kind": self.kind.value,
+            "length": self.length,
+            "direction": self.direction,
+            "turn": self.turn,
+        }
+        if self.course is not None:
+            d["course"] = self.course
+        return d
+
+
+def arc(kind: Kind, length: float, direction: int, radius: float) -> Segment:
+    """An ``L`` or ``R`` arc of ``radius`` driven ``length`` metres forwards (+1) or back (-1)."""
+    sign = 1.0 if kind is Kind.LEFT else -1.0
+    return Segment(kind, length, direction, sign * direction * length / radius)
+
+
+def straight(length: float, direction: int = 1) -> Segment:
+    return Segment(Kind.STRAIGHT, length, direction, 0.0)
+
+
+def spin(angle: float) -> Segment:
+    """Turn on the spot by the signed ``angle`` (radians)."""
+    return Segment(Kind.SPIN, 0.0, 1, angle)
+
+
+@dataclass(frozen=True, slots=True)
+class LocalPath:
+    """A motion from ``start`` to ``end`` made of ``segments``.
+
+    ``cost`` is the model's distance along the path: the segment lengths plus ``rotation_weight``
+    times the turning of ``T`` and ``H`` segments (cars have no such segments, so their cost is the
+    length). ``end`` is stored exactly: sampling returns it bit for bit as the last pose.
+    """
+
+    start: NDArray[np.float64]
+    end: NDArray[np.float64]
+    segments: tuple[Segment, ...]
+    rotation_weight: float = 0.0
+    radius: float = 0.0
+    word: str = ""
+    _starts: NDArray[np.float64] = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        starts = np.empty((len(self.segments) + 1, 3))
+        starts[0] = self.start[:3]
+        for i, seg in enumerate(self.segments):
+            starts[i + 1] = _advance(starts[i : i + 1], seg, np.ones(1))[0]
+        object.__setattr__(self, "_starts", starts)
+
+    # -- measures ---------------------------------------------------------------------------
+    @property
+    def length(self) -> float:
+        """Distance travelled by the reference point, metres."""
+        return float(sum(s.length for s in self.segments))
+
+    def _costs(self) -> NDArray[np.float64]:
+        w = self.rotation_weight
+        return np.array(
+            [s.length + (w * abs(s.turn) if s.kind in (Kind.SPIN, Kind.FREE) else 0.0)
+             for s in self.segments]
+        )
+
+    @property
+    def cost(self) -> float:
+        return float(self._costs().sum()) if self.segments else 0.0
+
+    def sweep(self, rho: float) -> NDArray[np.float64]:
+        """Per-segment bound on how far any point within ``rho`` of the reference point moves."""
+        return np.array([s.length + rho * abs(s.turn) for s in self.segments])
+
+    @property
+    def cusps(self) -> int:
+        """Number of changes between forward and reverse driving."""
+        dirs = [s.direction for s in self.segments if s.length > 0]
+        return sum(1 for a, b in zip(dirs, dirs[1:], strict=False) if a != b)
+
+    # -- sampling ---------------------------------------------------------------------------
+    def sample(self, resolution: float, rho: float = 0.0) -> NDArray[np.float64]:
+        """Poses along the path, first ``start`` and last exactly ``end``.
+
+        Consecutive poses are close enough that no point of a body within ``rho`` metres of the
+        reference point moves more than ``resolution`` metres between them.
+
+        Returns an array (K, dim) with headings wrapped to [-pi, pi).
+        """
+        sw = self.sweep(rho) if self.segments else np.zeros(0)
+        total = float(sw.sum())
+        n = max(1, math.ceil(total / resolution)) if total > 0 else 1
+        sigma = np.linspace(0.0, total, n + 1)
+        out = self._at_measure(sigma, sw)
+        out[-1] = self.end
+        out[:, 2] = wrap_to_pi(out[:, 2])
+        out[-1, 2] = float(wrap_to_pi(self.end[2]))
+        return out
+
+    def _at_measure(self, sigma: NDArray[np.float64], measure: NDArray[np.float64]) -> NDArray:
+        dim = self.start.shape[0]
+        out = np.empty((sigma.shape[0], dim))
+        out[:] = self.start
+        if not self.segments:
+            return out
+        cum = np.concatenate(([0.0], np.cumsum(measure)))
+        idx = np.clip(np.searchsorted(cum, sigma, side="right") - 1, 0, len(self.segments) - 1)
+        safe = np.where(measure[idx] > 0, measure[idx], 1.0)
+        frac = np.clip((sigma - cum[idx]) / safe, 0.0, 1.0)
+        for i, seg in enumerate(self.segments):
+            m = idx == i
+            if m.any():
+                out[m, :3] = _advance(np.repeat(self._starts[i : i + 1], m.sum(), 0), seg, frac[m])
+        return out
+
+    def pose_at_cost(self, c: float) -> NDArray[np.float64]:
+        """The pose reached after spending cost ``c`` (clipped to the path)."""
+        if c >= self.cost:
+            return self.end.copy()
+        return self._at_measure(np.array([max(c, 0.0)]), self._costs())[0]
+
+    # -- cutting ----------------------------------------------------------------------------
+    def _split(self, c: float) -> tuple[int, float]:
+        costs = self._costs()
+        cum = np.concatenate(([0.0], np.cumsum(costs)))
+        i = int(np.clip(np.searchsorted(cum, c, side="right") - 1, 0, len(costs) - 1))
+        f = (c - cum[i]) / costs[i] if costs[i] > 0 else 1.0
+        return i, float(np.clip(f, 0.0, 1.0))
+
+    def prefix(self, c: float) -> LocalPath:
+        """The first ``c`` of cost of this path, ending at the pose reached there."""
+        if c >= self.cost or not self.segments:
+            return self
+        i, f = self._split(c)
+        segs = list(self.segments[:i])
+        if f > 0:
+            segs.append(_scale(self.segments[i], f))
+        end = self.pose_at_cost(c)
+        end[2] = float(wrap_to_pi(end[2]))
+        return replace(self, end=end, segments=tuple(segs))
+
+    def suffix(self, c: float) -> LocalPath:
+        """The last ``c`` of cost of this path, ending exactly at ``end``."""
+        total = self.cost
+        if c >= total or not self.segments:
+            return self
+        i, f = self._split(total - c)
+        start = self.pose_at_cost(total - c)
+        start[2] = float(wrap_to_pi(start[2]))
+        segs = ([_scale(self.segments[i], 1.0 - f)] if f < 1 else []) + list(self.segments[i + 1 :])
+        return replace(self, start=start, segments=tuple(segs))
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "start": [float(v) for v in self.start],
+            "end": [float(v) for v in self.end],
+            "word": self.word,
+            "radius": self.radius,
+            "length": self.length,
+            "cost": self.cost,
+            "segments": [s.to_dict() for s in self.segments],
+        }
+
+
+def _scale(seg: Segment, f: float) -> Segment:
+    return replace(seg, length=seg.length * f, turn=seg.turn * f)
+
+
+def _advance(p0: NDArray[np.float64], seg: Segment, frac: NDArray[np.float64]) -> NDArray:
+    """Poses (N, 3) reached from ``p0`` (N, 3) after the fraction ``frac`` (N,) of ``seg``."""
+    d = seg.direction * seg.length * frac
+    phi = seg.turn * frac
+    out = np.empty_like(p0)
+    if seg.kind is Kind.FREE:
+        course = seg.course or 0.0
+        out[:, 0] = p0[:, 0] + d * math.cos(course)
+        out[:, 1] = p0[:, 1] + d * math.sin(course)
+    else:
+        # Chord of a constant-curvature arc: |chord| = d * sinc(phi / 2), along theta + phi / 2.
+        chord = d * np.sinc(phi / (2 * np.pi))
+        mid = p0[:, 2] + phi / 2
+        out[:, 0] = p0[:, 0] + chord * np.cos(mid)
+        out[:, 1] = p0[:, 1] + chord * np.sin(mid)
+    out[:, 2] = p0[:, 2] + phi
+    return out
