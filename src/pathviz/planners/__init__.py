@@ -1,0 +1,11 @@
+"""Planners by name: each a generator of events behind one interface."""
+
+from __future__ import annotations
+
+from pathviz.planners.base import Planner
+from pathviz.planners.rrt import RRT
+from pathviz.planners.rrt_connect import RRTConnect
+
+__all__ = ["Planner", "PLANNERS"]
+
+PLANNERS: dict[str, type[Planner]] = {p.name: p for p in (RRT, RRTConnect)}

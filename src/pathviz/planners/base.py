@@ -1,0 +1,154 @@
+"""What every planner shares: declared parameters, the event-generator interface, extension, paths."""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from collections.abc import Generator, Mapping
+from enum import Enum
+from typing import Any, ClassVar
+
+import numpy as np
+from numpy.typing import NDArray
+
+from pathviz.collision import Collision
+from pathviz.events import EdgeRejected, Event, NodeAdded, SolutionFound, TreeId
+from pathviz.params import Param, resolve
+from pathviz.planners.tree import Tree
+from pathviz.problem import Problem, Termination
+from pathviz.space import PlanningSpace
+from pathviz.steering.base import LocalPath
+
+__all__ = ["Planner", "Extend", "COMMON_PARAMS", "RANGE", "Solve"]
+
+COMMON_PARAMS: tuple[Param, ...] = (
+    Param("time_limit", float, 10.0, 0.01, 120.0, "Stop after this long", "s"),
+    Param("max_nodes", int, 20_000, 2, 200_000, "Stop when the trees or roadmap hold this many nodes"),
+    Param("max_iterations", int, 200_000, 1, 2_000_000, "Stop after this many iterations"),
+    Param("resolution", float, 0.1, 0.005, 5.0,
+          "Collision-check step: no point of the robot moves farther between checked poses", "m"),
+    Param("shortcut", bool, True, None, None, "Shorten the found path with the local planner"),
+)
+RANGE = Param("range", float, 4.0, 0.05, 1000.0,
+              "Longest motion added to a tree in one step (a cost: metres for cars)", "m")
+
+Solve = Generator[Event, None, list[LocalPath] | None]
+
+
+class Extend(Enum):
+    TRAPPED = 0
+    ADVANCED = 1
+    REACHED = 2
+
+
+class Planner(ABC):
+    """A sampling-based planner: ``solve`` yields events and returns the raw path (or None).
+
+    Subclasses declare ``name``, ``label``, ``summary``, ``params`` and implement ``solve``;
+    iteration counting goes through ``self.iterations`` and budgets through :meth:`stop_reason`.
+    """
+
+    name: ClassVar[str]
+    label: ClassVar[str]
+    summary: ClassVar[str]
+    params: ClassVar[tuple[Param, ...]] = COMMON_PARAMS
+    multi_query: ClassVar[bool] = False
+
+    def __init__(self, values: Mapping[str, Any] | None = None) -> None:
+        self.p = resolve(self.params, values)
+        self.iterations = 0
+        self.nodes = 0
+        self.edges = 0
+        self.stop: str | None = None
+
+    @classmethod
+    def describe(cls) -> dict[str, Any]:
+        return {"name": cls.name, "label": cls.label, "summary": cls.summary,
+                "multi_query": cls.multi_query, "params": [p.to_dict() for p in cls.params]}
+
+    def stop_reason(self, term: Termination) -> str | None:
+        self.stop = term.reason(self.iterations, self.nodes)
+        return self.stop
+
+    @abstractmethod
+    def solve(self, space: PlanningSpace, problem: Problem, term: Termination) -> Solve:
+        """Yield events; return the local paths from start to goal, or None."""
+
+    # -- helpers shared by the tree planners ------------------------------------------------
+    def extend(self, space: PlanningSpace, tree: Tree, q: NDArray[np.float64],
+               near: int | None = None) -> Generator[Event, None, tuple[Extend, int]]:
+        """Grow ``tree`` from its nearest node towards ``q`` by at most ``range``.
+
+        Returns REACHED (with the new node, now at ``q``), ADVANCED (a node part way) or TRAPPED.
+        """
+        if near is None:
+            near, _ = tree.nearest(q)
+        path = self.steer_from(space, tree, near, q)
+        if path is None:
+            return Extend.TRAPPED, -1
+        reached = path.cost <= self.p["range"]
+        if not reached:
+            path = path.prefix(self.p["range"]) if tree.forward else path.suffix(self.p["range"])
+        hit = space.check_motion(path)
+        if hit is not None:
+            yield self.rejected(space, tree, near, path, hit)
+            return Extend.TRAPPED, -1
+        new_pose = path.end if tree.forward else path.start
+        new = tree.add(new_pose, near, path)
+        self.nodes += 1
+        self.edges += 1
+        yield NodeAdded(tree.id, new, new_pose, near, path)
+        return (Extend.REACHED if reached else Extend.ADVANCED), new
+
+    @staticmethod
+    def steer_from(space: PlanningSpace, tree: Tree, node: int, q: NDArray) -> LocalPath | None:
+        """The local path between ``node`` and ``q`` in the direction ``tree`` grows."""
+        return space.steer(tree.pose(node), q) if tree.forward else space.steer(q, tree.pose(node))
+
+    @staticmethod
+    def rejected(space: PlanningSpace, tree: Tree, node: int, path: LocalPath, hit: Collision,
+                 b: int | None = None) -> EdgeRejected:
+        where = space.last_motion[hit.index] if space.last_motion is not None else path.end
+        return EdgeRejected(tree.id, node, path, where, hit.obstacle, b)
+
+
+def shortcut(space: PlanningSpace, paths: list[LocalPath], max_tries: int = 300) -> list[LocalPath]:
+    """Greedy shortcutting: from each waypoint jump to the farthest later one reachable for less."""
+    if len(paths) < 2:
+        return paths
+    points = [paths[0].start] + [p.end for p in paths]
+    costs = np.concatenate(([0.0], np.cumsum([p.cost for p in paths])))
+    out: list[LocalPath] = []
+    i, tries, last = 0, 0, len(points) - 1
+    while i < last:
+        j_next, best = i + 1, paths[i]
+        for j in range(last, i + 1, -1):
+            if tries >= max_tries:
+                break
+            tries += 1
+            cand = space.steer(points[i], points[j])
+            if cand is None or cand.cost >= costs[j] - costs[i] - 1e-9:
+                continue
+            if space.check_motion(cand) is None:
+                j_next, best = j, cand
+                break
+        out.append(best)
+        i = j_next
+    return out
+
+
+def solution_event(space: PlanningSpace, raw: list[LocalPath], do_shortcut: bool) -> SolutionFound:
+    raw_len = float(sum(p.length for p in raw))
+    paths = shortcut(space, raw) if do_shortcut else raw
+    poses = [space.sample_path(p) for p in paths]
+    sampled = (np.concatenate([poses[0]] + [s[1:] for s in poses[1:]]) if poses
+               else np.empty((0, 3)))
+    return SolutionFound(tuple(paths), sampled, float(sum(p.length for p in paths)),
+                         float(sum(p.cost for p in paths)), raw_len)
+
+
+def add_root(tree: Tree) -> NodeAdded:
+    return NodeAdded(tree.id, 0, tree.pose(0), None, None)
+
+
+def tree_for(space: PlanningSpace, root: NDArray[np.float64], tree_id: TreeId) -> Tree:
+    return Tree(space, root, tree_id)

@@ -1,0 +1,69 @@
+"""RRT-Connect: a tree from the start and one from the goal, each greedily connecting to the other.
+
+Kuffner and LaValle, "RRT-Connect: an efficient approach to single-query path planning", 2000;
+seed Algorithms 3.3-3.5. The goal tree grows with paths that end at its nodes, so it is correct for
+robots whose paths cannot be reversed (Dubins cars).
+"""
+
+from __future__ import annotations
+
+from pathviz.events import SampleDrawn, TreeId, TreesConnected
+from pathviz.planners.base import COMMON_PARAMS, RANGE, Extend, Planner, Solve, add_root, tree_for
+from pathviz.planners.tree import Tree
+from pathviz.problem import Problem, Termination
+from pathviz.space import PlanningSpace
+from pathviz.steering.base import LocalPath
+
+__all__ = ["RRTConnect"]
+
+
+class RRTConnect(Planner):
+    name = "rrt-connect"
+    label = "RRT-Connect"
+    summary = "Two trees, from start and goal; one extends, the other tries to connect to it; swap."
+    params = (RANGE, *COMMON_PARAMS)
+
+    def solve(self, space: PlanningSpace, problem: Problem, term: Termination) -> Solve:
+        a = tree_for(space, problem.start, TreeId.START)
+        b = tree_for(space, problem.goal, TreeId.GOAL)
+        self.nodes = 2
+        yield add_root(a)
+        yield add_root(b)
+        while self.stop_reason(term) is None:
+            self.iterations += 1
+            q = space.sample()
+            yield SampleDrawn(self.iterations, q)
+            result, new = yield from self.extend(space, a, q)
+            if result is not Extend.TRAPPED:
+                joined = yield from self.connect(space, term, b, a, new)
+                if joined is not None:
+                    return joined
+            a, b = b, a
+        return None
+
+    def connect(self, space: PlanningSpace, term: Termination, tree: Tree, other: Tree,
+                target: int) -> Solve:
+        """Extend ``tree`` towards node ``target`` of ``other`` until trapped or joined."""
+        q = other.pose(target)
+        while self.stop_reason(term) is None:
+            near, _ = tree.nearest(q)
+            path = self.steer_from(space, tree, near, q)
+            if path is not None and path.cost <= self.p["range"]:
+                hit = space.check_motion(path)
+                if hit is not None:
+                    yield self.rejected(space, tree, near, path, hit, b=target)
+                    return None
+                self.edges += 1
+                s, g = (tree, other) if tree.forward else (other, tree)
+                si, gi = (near, target) if tree.forward else (target, near)
+                yield TreesConnected(si, gi, path)
+                return self._join(s, si, g, gi, path)
+            result, _ = yield from self.extend(space, tree, q, near=near)
+            if result is not Extend.ADVANCED:
+                return None
+        return None
+
+    @staticmethod
+    def _join(start: Tree, si: int, goal: Tree, gi: int, bridge: LocalPath) -> list[LocalPath]:
+        return start.paths_from_root(si) + [bridge] + goal.paths_to_root(gi)
+

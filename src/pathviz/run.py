@@ -1,0 +1,133 @@
+"""Wire a scenario to a planner and run it: the one entry point of the CLI, REST and WebSocket."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from pathviz.collision import BOUNDS, CollisionChecker
+from pathviz.events import Event, Finished, SolutionFound, Stats, Status
+from pathviz.models import build_model
+from pathviz.params import resolve
+from pathviz.planners import PLANNERS, Planner
+from pathviz.problem import Problem, Termination
+from pathviz.scenario import Scenario, ScenarioError
+from pathviz.space import PlanningSpace
+
+__all__ = ["plan", "Setup", "setup", "collect", "Result", "get_planner"]
+
+
+@dataclass(slots=True)
+class Setup:
+    """Everything a run needs, built once from a scenario (OMPL's SimpleSetup)."""
+
+    scenario: Scenario
+    space: PlanningSpace
+    problem: Problem
+    planner: Planner
+    term: Termination
+
+
+def get_planner(name: str) -> type[Planner]:
+    try:
+        return PLANNERS[name.replace("_", "-")]
+    except KeyError:
+        known = ", ".join(sorted(PLANNERS))
+        raise ScenarioError.at(["planner"], f"unknown planner {name!r} (known: {known})") from None
+
+
+def _check_pose(space: PlanningSpace, pose: np.ndarray, field_name: str) -> None:
+    hit = space.checker.first_collision(pose[None, :])
+    if hit is not None:
+        what = "leaves the bounds" if hit.obstacle == BOUNDS else f"collides with obstacle {hit.obstacle}"
+        raise ScenarioError.at([field_name], f"the robot's footprint at the {field_name} {what}")
+
+
+def setup(scenario: Scenario, planner: str = "rrt-connect", params: Mapping[str, Any] | None = None,
+          seed: int = 0, term: Termination | None = None) -> Setup:
+    """Check the scenario against its robot and build model, checker, space, problem and planner."""
+    cls = get_planner(planner)
+    values = resolve(cls.params, params)
+    model = build_model(scenario.robot)
+    checker = CollisionChecker(scenario.bounds, scenario.obstacles, model.place, model.rho)
+    rng = np.random.default_rng(seed)
+    space = PlanningSpace(model, checker, values["resolution"], rng)
+    start, goal = model.normalize(np.array(scenario.start)), model.normalize(np.array(scenario.goal))
+    _check_pose(space, start, "start")
+    _check_pose(space, goal, "goal")
+    checker.checks = 0
+    if term is None:
+        term = Termination()
+    term.max_iterations = values["max_iterations"]
+    term.max_nodes = values["max_nodes"]
+    term.time_limit_s = values["time_limit"]
+    return Setup(scenario, space, Problem(start, goal), cls(values), term)
+
+
+def plan(scenario: Scenario, planner: str = "rrt-connect", params: Mapping[str, Any] | None = None,
+         seed: int = 0, term: Termination | None = None) -> Iterator[Event]:
+    """Run a planner on a scenario, yielding its events; the last one is always :class:`Finished`.
+
+    Raises :class:`ScenarioError` before the first event for bad input (unknown planner or
+    parameter, start or goal in collision).
+    """
+    s = setup(scenario, planner, params, seed, term)
+    return run_setup(s)
+
+
+def run_setup(s: Setup) -> Iterator[Event]:
+    s.term.begin()
+    solution: SolutionFound | None = None
+    raw = yield from s.planner.solve(s.space, s.problem, s.term)
+    if raw is not None:
+        solution = _solution(s, raw)
+        yield solution
+    p = s.planner
+    stats = Stats(p.iterations, p.nodes, p.edges, s.space.checks, s.term.elapsed(),
+                  solution.length if solution else None, solution.cost if solution else None)
+    if solution is not None:
+        yield Finished(Status.SOLVED, stats, "path found")
+    elif s.term.cancel.is_set():
+        yield Finished(Status.STOPPED, stats, p.stop or "stopped by request")
+    else:
+        yield Finished(Status.NO_PATH, stats, f"no path found: {p.stop or 'search exhausted'}")
+
+
+def _solution(s: Setup, raw: list) -> SolutionFound:
+    from pathviz.planners.base import solution_event
+
+    return solution_event(s.space, raw, s.planner.p["shortcut"])
+
+
+@dataclass(slots=True)
+class Result:
+    """A finished run collected: the final event, the solution (if any) and, optionally, all events."""
+
+    finished: Finished
+    solution: SolutionFound | None
+    events: list[Event] = field(default_factory=list)
+    elapsed_s: float = 0.0
+
+    @property
+    def solved(self) -> bool:
+        return self.finished.status is Status.SOLVED
+
+
+def collect(events: Iterator[Event], keep: bool = False) -> Result:
+    """Drain an event stream into a :class:`Result`."""
+    t0 = time.perf_counter()
+    kept: list[Event] = []
+    solution = None
+    last: Event | None = None
+    for ev in events:
+        if keep:
+            kept.append(ev)
+        if isinstance(ev, SolutionFound):
+            solution = ev
+        last = ev
+    assert isinstance(last, Finished)
+    return Result(last, solution, kept, time.perf_counter() - t0)

@@ -1,0 +1,96 @@
+"""The planning space: the only object planners see (OMPL's SpaceInformation)."""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from pathviz.collision import Collision, CollisionChecker
+from pathviz.models.base import RobotModel
+from pathviz.steering.base import LocalPath
+
+__all__ = ["PlanningSpace"]
+
+_BLOCK = 256
+
+
+class PlanningSpace:
+    """Delegates to the robot model (metric, steering, sampling) and the collision checker.
+
+    ``resolution`` is the collision-checking step: between consecutive checked poses of a motion
+    no point of the robot moves more than ``resolution`` metres, so a collision is missed only where
+    the robot would overlap an obstacle by less than ``resolution / 2``, and no obstacle wider than
+    ``resolution`` can be crossed.
+    """
+
+    def __init__(self, model: RobotModel, checker: CollisionChecker, resolution: float,
+                 rng: np.random.Generator) -> None:
+        self.model = model
+        self.checker = checker
+        self.resolution = resolution
+        self.rng = rng
+        self.bounds = checker.bounds
+        self.symmetric = model.symmetric
+        self.exact_steering = model.exact_steering
+        self.last_motion: NDArray[np.float64] | None = None
+        self._block = np.empty((0, model.dim))
+        self._next = 0
+
+    @property
+    def checks(self) -> int:
+        return self.checker.checks
+
+    def distance(self, a: NDArray, b: NDArray) -> NDArray[np.float64]:
+        return self.model.distance(a, b)
+
+    def distance_to(self, a: NDArray, b: NDArray) -> NDArray[np.float64]:
+        return self.model.distance_to(a, b)
+
+    def lower_bound(self, a: NDArray, b: NDArray) -> NDArray[np.float64]:
+        return self.model.lower_bound(a, b)
+
+    def steer(self, a: NDArray, b: NDArray) -> LocalPath | None:
+        return self.model.steer(a, b)
+
+    def is_valid(self, pose: NDArray) -> bool:
+        return bool(self.checker.is_free(pose[None, :])[0])
+
+    def check_motion(self, path: LocalPath) -> Collision | None:
+        """None when the whole motion is free, else the first collision found (index into samples)."""
+        poses = path.sample(self.resolution, self.model.rho)
+        self.last_motion = poses
+        hit = self.checker.first_collision(poses[1:])
+        return None if hit is None else Collision(hit.index + 1, hit.obstacle)
+
+    def sample(self) -> NDArray[np.float64]:
+        """One pose uniform over the workspace (drawn in blocks for speed)."""
+        if self._next >= len(self._block):
+            self._block = self.model.sample_uniform(self.rng, self.bounds, _BLOCK)
+            self._next = 0
+        self._next += 1
+        return self._block[self._next - 1].copy()
+
+    def sample_free(self, n: int, max_tries: int = 50) -> NDArray[np.float64]:
+        """Up to ``n`` collision-free poses (fewer only if the free space is tiny)."""
+        out: list[NDArray[np.float64]] = []
+        have = 0
+        for _ in range(max_tries):
+            batch = self.model.sample_uniform(self.rng, self.bounds, max(2 * (n - have), 16))
+            free = batch[self.checker.is_free(batch)]
+            out.append(free[: n - have])
+            have += len(out[-1])
+            if have >= n:
+                break
+        return np.concatenate(out) if out else np.empty((0, self.model.dim))
+
+    def sample_near(self, center: NDArray, radius: float) -> NDArray[np.float64]:
+        """A pose uniform in the disc of ``radius`` around ``center``, with any heading."""
+        r = radius * np.sqrt(self.rng.random())
+        a = self.rng.uniform(-np.pi, np.pi)
+        q = self.model.sample_uniform(self.rng, self.bounds, 1)[0]
+        q[0] = np.clip(center[0] + r * np.cos(a), self.bounds[0], self.bounds[2])
+        q[1] = np.clip(center[1] + r * np.sin(a), self.bounds[1], self.bounds[3])
+        return q
+
+    def sample_path(self, path: LocalPath) -> NDArray[np.float64]:
+        return path.sample(self.resolution, self.model.rho)
