@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 from pathviz.planners.base import Planner
+from pathviz.planners.est import EST
+from pathviz.planners.prm import PRM
 from pathviz.planners.rrt import RRT
 from pathviz.planners.rrt_connect import RRTConnect
 
 __all__ = ["Planner", "PLANNERS"]
 
-PLANNERS: dict[str, type[Planner]] = {p.name: p for p in (RRT, RRTConnect)}
+PLANNERS: dict[str, type[Planner]] = {p.name: p for p in (PRM, RRT, RRTConnect, EST)}

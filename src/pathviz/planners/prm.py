@@ -1,0 +1,204 @@
+"""PRM: a probabilistic roadmap of free samples joined to their k nearest neighbours.
+
+Kavraki, Svestka, Latombe and Overmars, "Probabilistic roadmaps for path planning in
+high-dimensional configuration spaces", 1996; seed Algorithms 3.1 (roadmap) and 3.2 (query).
+For robots whose motions cannot be reversed (Dubins cars) the roadmap is a directed graph: every
+edge is a local path checked in its own direction. The roadmap is kept on the planner, so further
+queries (:meth:`PRM.query`) reuse it. When a query fails the roadmap grows by another batch of
+samples (the seed's "repeat the first phase"), until the budget ends.
+"""
+
+from __future__ import annotations
+
+import heapq
+from collections.abc import Generator
+
+import numpy as np
+from numpy.typing import NDArray
+
+from pathviz.events import EdgeAdded, EdgeRejected, Event, NodeAdded, SampleDrawn, TreeId
+from pathviz.neighbors import LinearNeighbors
+from pathviz.params import Param
+from pathviz.planners.base import COMMON_PARAMS, Planner, Solve
+from pathviz.problem import Problem, Termination
+from pathviz.space import PlanningSpace
+from pathviz.steering.base import LocalPath
+
+__all__ = ["PRM", "Roadmap"]
+
+Edges = dict[int, dict[int, LocalPath]]
+
+
+class Roadmap:
+    """Nodes and directed edges (both directions stored for reversible robots)."""
+
+    def __init__(self, space: PlanningSpace) -> None:
+        self.space = space
+        self.nn = LinearNeighbors(space.model.dim, lambda q, pts: space.distance(q, pts),
+                                  space.lower_bound, getattr(space.model, "cheap_distance", True))
+        self.out: Edges = {}
+
+    def __len__(self) -> int:
+        return self.nn.size
+
+    def add(self, pose: NDArray[np.float64]) -> int:
+        i = self.nn.add(pose)
+        self.out[i] = {}
+        return i
+
+    def link(self, a: int, b: int, path: LocalPath) -> None:
+        self.out[a][b] = path
+        if self.space.symmetric:
+            # A reversible robot can drive the same motion backwards at the same cost; the edge
+            # is steered in its own direction when a path uses it (see PRM._edge).
+            self.out[b][a] = path
+
+
+class PRM(Planner):
+    name = "prm"
+    label = "PRM"
+    summary = "Roadmap of random free poses, each joined to its k nearest; then A* from start to goal."
+    multi_query = True
+    params = (Param("samples", int, 300, 2, 100_000, "Free poses added to the roadmap per batch"),
+              Param("neighbors", int, 10, 1, 100, "Nearest nodes each node tries to connect to (k)"),
+              Param("max_edge", float, 1000.0, 0.05, 10_000.0,
+                    "Longest local path tried as a roadmap edge (a cost)", "m"),
+              *COMMON_PARAMS)
+
+    def __init__(self, values=None) -> None:  # type: ignore[no-untyped-def]
+        super().__init__(values)
+        self.roadmap: Roadmap | None = None
+
+    def solve(self, space: PlanningSpace, problem: Problem, term: Termination) -> Solve:
+        self.roadmap = Roadmap(space)
+        return (yield from self.query(space, problem, term))
+
+    def query(self, space: PlanningSpace, problem: Problem, term: Termination) -> Solve:
+        """Search the roadmap (growing it while the budget lasts) for a path start -> goal."""
+        if self.roadmap is None:
+            self.roadmap = Roadmap(space)
+        while True:
+            if len(self.roadmap):
+                found = yield from self._search(space, problem, term)
+                if found is not None:
+                    return found
+            if self.stop_reason(term) is not None:
+                return None
+            yield from self._grow(space, term)
+
+    # -- phase one: roadmap ------------------------------------------------------------------
+    def _grow(self, space: PlanningSpace, term: Termination) -> Generator[Event, None, None]:
+        rm = self.roadmap
+        assert rm is not None
+        first = len(rm)
+        for pose in space.sample_free(self.p["samples"]):
+            if self.stop_reason(term) is not None:
+                return
+            self.iterations += 1
+            yield SampleDrawn(self.iterations, pose, True)
+            i = rm.add(pose)
+            self.nodes += 1
+            yield NodeAdded(TreeId.ROADMAP, i, pose)
+        for i in range(first, len(rm)):
+            for j in self._near(rm, rm.nn.poses[i], exclude=i):
+                if self.stop_reason(term) is not None:
+                    return
+                pairs = [(i, j)] if space.symmetric else [(i, j), (j, i)]
+                for a, b in pairs:
+                    if b in rm.out[a]:
+                        continue
+                    yield from self._try_edge(space, rm, a, b)
+
+    def _near(self, rm: Roadmap, q: NDArray[np.float64], exclude: int = -1) -> list[int]:
+        idx, dist = rm.nn.k_nearest(q, self.p["neighbors"] + 1)
+        return [int(j) for j, d in zip(idx, dist, strict=True)
+                if j != exclude and d <= self.p["max_edge"]][: self.p["neighbors"]]
+
+    def _try_edge(self, space: PlanningSpace, rm: Roadmap, a: int, b: int
+                  ) -> Generator[Event, None, bool]:
+        path = space.steer(rm.nn.poses[a], rm.nn.poses[b])
+        if path is None:
+            return False
+        hit = space.check_motion(path)
+        if hit is not None:
+            where = space.last_motion[hit.index] if space.last_motion is not None else path.end
+            yield EdgeRejected(TreeId.ROADMAP, a, path, where, hit.obstacle, b)
+            return False
+        rm.link(a, b, path)
+        self.edges += 1
+        yield EdgeAdded(TreeId.ROADMAP, a, b, path)
+        return True
+
+    # -- phase two: query --------------------------------------------------------------------
+    def _search(self, space: PlanningSpace, problem: Problem, term: Termination) -> Solve:
+        rm = self.roadmap
+        assert rm is not None
+        starts: dict[int, LocalPath] = {}
+        goals: dict[int, LocalPath] = {}
+        k = self.p["neighbors"]
+        for j in [int(v) for v in rm.nn.k_nearest(problem.start, k)[0]]:
+            path = space.steer(problem.start, rm.nn.poses[j])
+            if path is not None and space.check_motion(path) is None:
+                starts[j] = path
+        if not starts:
+            return None
+        dist_to_goal = space.distance_to(rm.nn.active, problem.goal)
+        for j in np.argsort(dist_to_goal, kind="stable")[:k]:
+            path = space.steer(rm.nn.poses[j], problem.goal)
+            if path is not None and space.check_motion(path) is None:
+                goals[int(j)] = path
+        if not goals:
+            return None
+        yield from ()
+        ids = self._astar(space, rm, starts, goals, problem.goal)
+        if ids is None:
+            return None
+        paths = [starts[ids[0]]]
+        for a, b in zip(ids, ids[1:], strict=False):
+            paths.append(self._edge(space, rm, a, b))
+        paths.append(goals[ids[-1]])
+        return paths
+
+    @staticmethod
+    def _edge(space: PlanningSpace, rm: Roadmap, a: int, b: int) -> LocalPath:
+        path = rm.out[a][b]
+        if np.array_equal(path.start, rm.nn.poses[a]):
+            return path
+        steered = space.steer(rm.nn.poses[a], rm.nn.poses[b])  # reverse of a reversible edge
+        assert steered is not None
+        return steered
+
+    @staticmethod
+    def _astar(space: PlanningSpace, rm: Roadmap, starts: dict[int, LocalPath],
+               goals: dict[int, LocalPath], goal: NDArray[np.float64]) -> list[int] | None:
+        h = space.lower_bound(goal, rm.nn.active)
+        g: dict[int, float] = {}
+        parent: dict[int, int] = {}
+        heap: list[tuple[float, float, int]] = []
+        for j, p in starts.items():
+            g[j] = p.cost
+            parent[j] = -1
+            heapq.heappush(heap, (p.cost + h[j], p.cost, j))
+        best, best_node = np.inf, -1
+        done: set[int] = set()
+        while heap:
+            f, gc, u = heapq.heappop(heap)
+            if f >= best:
+                break
+            if u in done:
+                continue
+            done.add(u)
+            if u in goals and gc + goals[u].cost < best:
+                best, best_node = gc + goals[u].cost, u
+            for v, p in rm.out[u].items():
+                ng = gc + p.cost
+                if ng < g.get(v, np.inf):
+                    g[v] = ng
+                    parent[v] = u
+                    heapq.heappush(heap, (ng + h[v], ng, v))
+        if best_node < 0:
+            return None
+        ids = [best_node]
+        while parent[ids[-1]] >= 0:
+            ids.append(parent[ids[-1]])
+        return ids[::-1]
