@@ -195,6 +195,15 @@ class LocalPath:
         segs = ([_scale(self.segments[i], 1.0 - f)] if f < 1 else []) + list(self.segments[i + 1 :])
         return replace(self, start=start, segments=tuple(segs))
 
+    def pieces(self, step: float) -> list[tuple[int, NDArray[np.float64]]]:
+        """Per segment: its direction and its (K, 2) positions every ``step`` metres or finer."""
+        out = []
+        for i, seg in enumerate(self.segments):
+            n = max(1, math.ceil((seg.length + abs(seg.turn)) / step))
+            pts = _advance(np.repeat(self._starts[i : i + 1], n + 1, 0), seg, np.linspace(0, 1, n + 1))
+            out.append((seg.direction, pts[:, :2]))
+        return out
+
     def to_dict(self) -> dict[str, Any]:
         return {
             "start": [float(v) for v in self.start],

@@ -1,0 +1,124 @@
+"""The ``pathviz`` command line: plan a scenario, list planners and examples, serve the web app."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import sys
+from pathlib import Path
+from typing import Any
+
+from pathviz.params import parse_assignment
+from pathviz.planners import PLANNERS
+from pathviz.run import collect, get_planner, setup, run_setup
+from pathviz.scenario import ScenarioError, example_names, load_example, load_scenario
+
+__all__ = ["main"]
+
+log = logging.getLogger("pathviz")
+
+
+def _out(text: str) -> None:
+    sys.stdout.write(text + "\n")
+
+
+def _load(arg: str):  # type: ignore[no-untyped-def]
+    if not Path(arg).exists() and arg in example_names():
+        return load_example(arg)
+    return load_scenario(arg)
+
+
+def _plan(args: argparse.Namespace) -> int:
+    scenario = _load(args.scenario)
+    cls = get_planner(args.planner)
+    params: dict[str, Any] = dict(parse_assignment(a, cls.params) for a in args.set or [])
+    s = setup(scenario, cls.name, params, args.seed)
+    result = collect(run_setup(s), keep=bool(args.svg))
+    f, sol = result.finished, result.solution
+    if args.svg:
+        from pathviz.svg import render_svg
+
+        svg = render_svg(scenario, result.events, s.space.model.footprints,
+                         s.space.checker.cspace_obstacles())
+        Path(args.svg).write_text(svg, encoding="utf-8")
+    if args.json:
+        doc = {"scenario": scenario.name, "planner": cls.name, "seed": args.seed,
+               "params": s.planner.p, "status": f.status.value, "reason": f.reason,
+               "stats": f.stats.to_dict(),
+               "solution": {k: v for k, v in sol.to_dict().items() if k != "type"} if sol else None}
+        _out(json.dumps(doc))
+    else:
+        st = f.stats
+        length = f"length {st.path_length:.2f} m, " if st.path_length is not None else ""
+        _out(f"{scenario.name}: {f.status.value} ({f.reason}): {length}{st.nodes} nodes, "
+             f"{st.edges} edges, {st.iterations} iterations, {st.collision_checks} collision "
+             f"checks, {st.elapsed_s * 1000:.1f} ms [{cls.name}, seed {args.seed}]")
+        if args.svg:
+            _out(f"picture written to {args.svg}")
+    return 0 if result.solved else 1
+
+
+def _planners(args: argparse.Namespace) -> int:
+    if args.json:
+        _out(json.dumps([cls.describe() for cls in PLANNERS.values()]))
+        return 0
+    for cls in PLANNERS.values():
+        _out(f"{cls.name}: {cls.summary}")
+        for p in cls.params:
+            rng = f" [{p.low:g}..{p.high:g}]" if p.low is not None and p.high is not None else ""
+            unit = f" {p.unit}" if p.unit else ""
+            _out(f"    {p.name} ({p.kind.__name__}, default {p.default}{unit}{rng}): "
+                 f"{p.description}")
+    return 0
+
+
+def _examples(args: argparse.Namespace) -> int:
+    for name in example_names():
+        s = load_example(name)
+        _out(f"{name}: {s.robot.model}, {'solvable' if s.solvable else 'unsolvable'}: "
+             f"{s.description}")
+    return 0
+
+
+def _serve(args: argparse.Namespace) -> int:
+    from pathviz.web.app import serve
+
+    serve(args.host, args.port, args.db)
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(prog="pathviz", description=__doc__)
+    sub = ap.add_subparsers(dest="command", required=True)
+    p = sub.add_parser("plan", help="plan a scenario file or a bundled example by name")
+    p.add_argument("scenario", help="scenario JSON file, or the name of a bundled example")
+    p.add_argument("--planner", default="rrt-connect", help=f"one of {', '.join(PLANNERS)}")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--set", action="append", metavar="NAME=VALUE", help="set a planner parameter")
+    p.add_argument("--json", action="store_true", help="print the full result as JSON")
+    p.add_argument("--svg", metavar="FILE", help="write a picture of the scene, tree and path")
+    p.set_defaults(func=_plan)
+    p = sub.add_parser("planners", help="list the planners and their parameters")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=_planners)
+    p = sub.add_parser("examples", help="list the bundled example scenarios")
+    p.set_defaults(func=_examples)
+    p = sub.add_parser("serve", help="start the web app")
+    p.add_argument("--host", default="127.0.0.1")
+    p.add_argument("--port", type=int, default=8000)
+    p.add_argument("--db", default=None, help="SQLite file for saved scenarios")
+    p.set_defaults(func=_serve)
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    logging.basicConfig(level=logging.WARNING, format="%(message)s")
+    args = build_parser().parse_args(argv)
+    try:
+        return int(args.func(args))
+    except ScenarioError as exc:
+        sys.stderr.write(f"pathviz: error: {exc}\n")
+        return 2
+    except KeyboardInterrupt:
+        return 130

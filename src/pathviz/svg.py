@@ -1,0 +1,90 @@
+"""A self-contained SVG picture of a scenario, the planner's tree or roadmap, and the path."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from xml.sax.saxutils import escape
+
+import numpy as np
+from numpy.typing import NDArray
+
+from pathviz.events import EdgeAdded, EdgeRejected, Event, NodeAdded, SolutionFound, TreeId
+from pathviz.geometry.se2 import transform_points
+from pathviz.scenario import Scenario
+from pathviz.steering.base import LocalPath
+
+__all__ = ["render_svg"]
+
+# Okabe-Ito colours (safe for colour-blind readers).
+TREE_COLOURS = {TreeId.START: "#0072B2", TreeId.GOAL: "#E69F00", TreeId.ROADMAP: "#009E73"}
+PATH, REJECT, START, GOAL = "#D55E00", "#CC79A7", "#0072B2", "#E69F00"
+
+
+def _poly(pts: NDArray[np.float64], **attrs: str) -> str:
+    p = " ".join(f"{x:.3f},{y:.3f}" for x, y in pts)
+    a = " ".join(f'{k.replace("_", "-")}="{v}"' for k, v in attrs.items())
+    return f'<polyline points="{p}" {a}/>'
+
+
+def _path(path: LocalPath, colour: str, width: float, step: float) -> list[str]:
+    out = []
+    for direction, pts in path.pieces(step):
+        dash = {} if direction > 0 else {"stroke_dasharray": f"{3 * width:.3f},{2 * width:.3f}"}
+        out.append(_poly(pts, fill="none", stroke=colour, stroke_width=f"{width:.3f}", **dash))
+    return out
+
+
+def _cusps(path: LocalPath) -> NDArray[np.float64]:
+    pts = []
+    pieces = [(d, p) for d, p in path.pieces(1e9) if len(p)]
+    for (d0, p0), (d1, _) in zip(pieces, pieces[1:], strict=False):
+        if d0 != d1:
+            pts.append(p0[-1])
+    return np.array(pts).reshape(-1, 2)
+
+
+def render_svg(scenario: Scenario, events: Iterable[Event], footprints: list[NDArray[np.float64]],
+               cspace: list[NDArray[np.float64]] | None = None, width_px: int = 900) -> str:
+    """The scene (y up), every tree or roadmap edge, rejected motions, and the solution on top.
+
+    Reverse driving is dashed; cusps are marked with rings.
+    """
+    xmin, ymin, xmax, ymax = scenario.bounds
+    w, h = xmax - xmin, ymax - ymin
+    u = max(w, h) / 300.0  # one "pixel" in metres at the default size
+    step = max(w, h) / 400.0
+    height_px = int(width_px * h / w)
+    body: list[str] = [f'<rect x="{xmin}" y="{ymin}" width="{w}" height="{h}" fill="#ffffff" '
+                       f'stroke="#333" stroke-width="{2 * u:.3f}"/>']
+    for poly in cspace or []:
+        closed = np.vstack([poly, poly[:1]])
+        body.append(_poly(closed, fill="#f0e0a0", fill_opacity="0.5", stroke="none"))
+    for poly in scenario.obstacles:
+        pts = " ".join(f"{x},{y}" for x, y in poly)
+        body.append(f'<polygon points="{pts}" fill="#555" stroke="#222" stroke-width="{u:.3f}"/>')
+    solution: SolutionFound | None = None
+    for ev in events:
+        if isinstance(ev, NodeAdded) and ev.path is not None:
+            body += _path(ev.path, TREE_COLOURS[ev.tree], u, step)
+        elif isinstance(ev, EdgeAdded):
+            body += _path(ev.path, TREE_COLOURS[ev.tree], u, step)
+        elif isinstance(ev, EdgeRejected):
+            body.append(f'<circle cx="{ev.where[0]:.3f}" cy="{ev.where[1]:.3f}" r="{1.5 * u:.3f}" '
+                        f'fill="{REJECT}" fill-opacity="0.6"/>')
+        elif isinstance(ev, SolutionFound):
+            solution = ev
+    for pose, colour in ((scenario.start, START), (scenario.goal, GOAL)):
+        for fp in footprints:
+            pts = transform_points(np.array([pose], dtype=float), fp)[0]
+            body.append(_poly(np.vstack([pts, pts[:1]]), fill=colour, fill_opacity="0.35",
+                              stroke=colour, stroke_width=f"{1.5 * u:.3f}"))
+    if solution is not None:
+        for p in solution.paths:
+            body += _path(p, PATH, 3 * u, step)
+            for c in _cusps(p):
+                body.append(f'<circle cx="{c[0]:.3f}" cy="{c[1]:.3f}" r="{5 * u:.3f}" fill="none" '
+                            f'stroke="#000" stroke-width="{1.5 * u:.3f}"/>')
+    title = escape(f"{scenario.name}: {scenario.description}")
+    return (f'<svg xmlns="http://www.w3.org/2000/svg" width="{width_px}" height="{height_px}" '
+            f'viewBox="{xmin} {-ymax} {w} {h}">\n<title>{title}</title>\n'
+            f'<g transform="scale(1,-1)">\n' + "\n".join(body) + "\n</g>\n</svg>\n")
