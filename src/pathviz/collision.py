@@ -55,7 +55,7 @@ class CollisionChecker:
         self.place = place
         self.rho = float(rho)
         self.checks = 0
-        self.geoms = shapely.polygons([shapely.linearrings(o) for o in self.obstacles])
+        self.geoms = np.array([shapely.Polygon(o) for o in self.obstacles], dtype=object)
         if len(self.geoms):
             shapely.prepare(self.geoms)
         self.tree = shapely.STRtree(self.geoms)

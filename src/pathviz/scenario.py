@@ -85,10 +85,11 @@ def _simple_polygon(pts: list[Point], max_vertices: int) -> list[Point]:
     if len(pts) > max_vertices:
         raise ValueError(f"too large: at most {max_vertices} vertices, got {len(pts)}")
     ring = shapely.LinearRing(pts)
+    if not ring.convex_hull.area > 1e-12:
+        raise ValueError("polygon is degenerate (its vertices are collinear)")
     if not ring.is_simple:
         raise ValueError("polygon is self-intersecting (or repeats a vertex)")
-    poly = shapely.Polygon(ring)
-    if not poly.area > 1e-12:
+    if not shapely.Polygon(ring).area > 1e-12:
         raise ValueError("polygon is degenerate (zero area)")
     return pts
 
