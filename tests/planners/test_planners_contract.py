@@ -1,0 +1,135 @@
+"""Every planner on every holonomic and diff-drive example (OMPL_PLANNER_TEST idea)."""
+
+import threading
+import time
+
+import numpy as np
+import pytest
+
+from helpers import box, scene
+from pathviz.events import (
+    EdgeAdded,
+    EdgeRejected,
+    Finished,
+    NodeAdded,
+    SolutionFound,
+    Status,
+    TreesConnected,
+)
+from pathviz.planners import PLANNERS
+from pathviz.problem import Termination
+from pathviz.run import collect, plan, setup
+from pathviz.scenario import load_example
+
+SCENARIOS = ["open_holonomic", "maze_holonomic", "maze_diff_drive"]
+PLANNER_NAMES = sorted(PLANNERS)
+
+
+def check_solution(name, sol: SolutionFound, resolution=0.1):
+    s = setup(load_example(name), "rrt", {"resolution": resolution})
+    ex = load_example(name)
+    assert np.allclose(sol.poses[0, :2], ex.start[:2]) and np.allclose(sol.poses[-1, :2],
+                                                                       ex.goal[:2])
+    assert s.space.checker.is_free(sol.poses).all()
+    # consecutive paths join up exactly
+    for a, b in zip(sol.paths, sol.paths[1:], strict=False):
+        assert np.allclose(a.end[:2], b.start[:2], atol=1e-9)
+    assert sol.length <= sol.raw_length + 1e-9
+    assert sol.length == pytest.approx(sum(p.length for p in sol.paths))
+
+
+@pytest.mark.parametrize("planner", PLANNER_NAMES)
+@pytest.mark.parametrize("name", SCENARIOS)
+def test_solves_example(planner, name):
+    r = collect(plan(load_example(name), planner, seed=1), keep=True)
+    assert r.finished.status is Status.SOLVED, r.finished.reason
+    check_solution(name, r.solution)
+    st = r.finished.stats
+    assert st.nodes >= 2 and st.collision_checks > 0 and st.path_length == r.solution.length
+    # event grammar: exactly one Finished, last; one SolutionFound just before it
+    assert isinstance(r.events[-1], Finished) and isinstance(r.events[-2], SolutionFound)
+    assert sum(isinstance(e, Finished) for e in r.events) == 1
+    ids: dict[int, set[int]] = {}
+    for e in r.events:
+        if isinstance(e, NodeAdded):
+            seen = ids.setdefault(int(e.tree), set())
+            assert e.id not in seen and (e.parent is None or e.parent in seen)
+            seen.add(e.id)
+        elif isinstance(e, EdgeAdded):
+            assert {e.a, e.b} <= ids[int(e.tree)]
+        elif isinstance(e, EdgeRejected):
+            assert e.a in ids[int(e.tree)]
+        elif isinstance(e, TreesConnected):
+            assert e.a in ids[0] and e.b in ids[1]
+
+
+@pytest.mark.parametrize("planner", PLANNER_NAMES)
+def test_same_seed_same_events(planner):
+    def run(seed):
+        return [e.to_dict() for e in plan(load_example("maze_holonomic"), planner,
+                                          {"max_nodes": 150}, seed=seed)][:-1]
+
+    first, second = run(7), run(7)
+    assert first == second
+    assert first != run(8)
+
+
+UNSOLVABLE = dict(obstacles=[box(6, 6, 10, 6.5), box(6, 6, 6.5, 10)], goal=(8.5, 8.5, 0))
+
+
+@pytest.mark.parametrize("planner", PLANNER_NAMES)
+def test_no_path_ends_cleanly_on_the_budget(planner):
+    r = collect(plan(scene(**UNSOLVABLE), planner, {"max_nodes": 300}, seed=0))
+    assert r.finished.status is Status.NO_PATH
+    assert "node budget" in r.finished.reason
+    assert r.solution is None
+
+
+@pytest.mark.parametrize("planner", PLANNER_NAMES)
+def test_stop_request_ends_a_run_promptly(planner):
+    term = Termination()
+    events = plan(scene(**UNSOLVABLE), planner, {"time_limit": 60}, seed=0, term=term)
+    timer = threading.Timer(0.2, term.cancel.set)
+    timer.start()
+    t0 = time.perf_counter()
+    r = collect(events)
+    assert r.finished.status is Status.STOPPED
+    assert time.perf_counter() - t0 < 1.5
+
+
+def test_time_budget():
+    r = collect(plan(scene(**UNSOLVABLE), "rrt", {"time_limit": 0.2}, seed=0))
+    assert r.finished.status is Status.NO_PATH and "time limit" in r.finished.reason
+    assert r.finished.stats.elapsed_s < 1.0
+
+
+def test_prm_roadmap_serves_several_queries():
+    s = setup(load_example("maze_holonomic"), "prm", seed=3)
+    s.term.begin()
+    first = next(_drain(s.planner.solve(s.space, s.problem, s.term)))
+    assert first is not None
+    size = len(s.planner.roadmap)
+    from pathviz.problem import Problem
+
+    other = Problem(np.array([36.0, 36.0, 0.0]), np.array([14.0, 20.0, 1.0]))
+    s.term.begin()
+    paths = next(_drain(s.planner.query(s.space, other, s.term)))
+    assert paths is not None and len(s.planner.roadmap) == size  # no new samples needed
+    assert np.allclose(paths[0].start, other.start) and np.allclose(paths[-1].end, other.goal)
+
+
+def _drain(gen):
+    try:
+        while True:
+            next(gen)
+    except StopIteration as stop:
+        yield stop.value
+
+
+def test_planner_params_are_checked():
+    from pathviz.scenario import ScenarioError
+
+    with pytest.raises(ScenarioError, match="params.range: must be at least"):
+        list(plan(load_example("open_holonomic"), "rrt", {"range": -1}))
+    with pytest.raises(ScenarioError, match="unknown planner"):
+        list(plan(load_example("open_holonomic"), "astar"))
