@@ -21,7 +21,9 @@ def wrap_to_pi(angle: ArrayLike) -> NDArray[np.float64]:
     -3.141592653589793
     """
     a = np.asarray(angle, dtype=np.float64)
-    return np.mod(a + np.pi, TWO_PI) - np.pi
+    wrapped = np.mod(a + np.pi, TWO_PI) - np.pi
+    # Angles already in range come back bit for bit (exact endpoints stay exact).
+    return np.where((a >= -np.pi) & (a < np.pi), a, wrapped)
 
 
 def angle_diff(a: ArrayLike, b: ArrayLike) -> NDArray[np.float64]:

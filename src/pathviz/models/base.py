@@ -8,6 +8,7 @@ from typing import ClassVar
 import numpy as np
 from numpy.typing import NDArray
 
+from pathviz.geometry.angles import wrap_to_pi
 from pathviz.geometry.se2 import circumscribed_radius
 from pathviz.steering.base import LocalPath
 
@@ -50,7 +51,7 @@ class RobotModel(ABC):
     def normalize(self, pose: Pose) -> Pose:
         """The pose with angles wrapped to [-pi, pi)."""
         out = np.array(pose, dtype=np.float64)
-        out[2] = (out[2] + np.pi) % (2 * np.pi) - np.pi
+        out[2] = wrap_to_pi(out[2])
         return out
 
     def sample_uniform(self, rng: np.random.Generator, bounds: NDArray, n: int) -> Poses:
