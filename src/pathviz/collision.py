@@ -104,7 +104,11 @@ class CollisionChecker:
             return hit
         for pts in outlines:
             polys = shapely.polygons(pts[todo])
-            qi, oi = self.tree.query(polys, predicate="intersects")
+            # Bounding-box candidates from the tree, then the exact test against the prepared
+            # obstacle (much cheaper than a predicate query, which prepares every footprint).
+            qi, oi = self.tree.query(polys)
+            touching = shapely.intersects(self.geoms[oi], polys[qi])
+            qi, oi = qi[touching], oi[touching]
             if qi.size:
                 # keep the lowest obstacle index for each pose (deterministic reports)
                 order = np.lexsort((oi, qi))

@@ -87,14 +87,19 @@ class LocalPath:
     rotation_weight: float = 0.0
     radius: float = 0.0
     word: str = ""
-    _starts: NDArray[np.float64] = field(init=False, repr=False, compare=False)
+    _cache: NDArray[np.float64] | None = field(default=None, init=False, repr=False,
+                                                compare=False)
 
-    def __post_init__(self) -> None:
-        starts = np.empty((len(self.segments) + 1, 3))
-        starts[0] = self.start[:3]
-        for i, seg in enumerate(self.segments):
-            starts[i + 1] = _advance(starts[i : i + 1], seg, np.ones(1))[0]
-        object.__setattr__(self, "_starts", starts)
+    @property
+    def _starts(self) -> NDArray[np.float64]:
+        """Pose at the start of each segment (and the integrated end), computed once."""
+        if self._cache is None:
+            starts = np.empty((len(self.segments) + 1, 3))
+            starts[0] = self.start[:3]
+            for i, seg in enumerate(self.segments):
+                starts[i + 1] = _advance(starts[i : i + 1], seg, np.ones(1))[0]
+            object.__setattr__(self, "_cache", starts)
+        return self._cache  # type: ignore[return-value]
 
     # -- measures ---------------------------------------------------------------------------
     @property
@@ -137,9 +142,9 @@ class LocalPath:
         n = max(1, math.ceil(total / resolution)) if total > 0 else 1
         sigma = np.linspace(0.0, total, n + 1)
         out = self._at_measure(sigma, sw)
+        out[:, 2] = np.mod(out[:, 2] + np.pi, 2 * np.pi) - np.pi
         out[-1] = self.end
-        out[:, 2] = wrap_to_pi(out[:, 2])
-        out[-1, 2] = float(wrap_to_pi(self.end[2]))
+        out[-1, 2] = wrap_to_pi(self.end[2])
         return out
 
     def _at_measure(self, sigma: NDArray[np.float64], measure: NDArray[np.float64]) -> NDArray:
@@ -148,14 +153,22 @@ class LocalPath:
         out[:] = self.start
         if not self.segments:
             return out
+        starts = self._starts
+        if len(self.segments) == 1:
+            total = measure[0]
+            frac = np.minimum(sigma / total, 1.0) if total > 0 else np.ones_like(sigma)
+            out[:, :3] = _advance(np.broadcast_to(starts[0], (len(sigma), 3)), self.segments[0],
+                                  frac)
+            return out
         cum = np.concatenate(([0.0], np.cumsum(measure)))
-        idx = np.clip(np.searchsorted(cum, sigma, side="right") - 1, 0, len(self.segments) - 1)
+        idx = np.searchsorted(cum, sigma, side="right") - 1
+        idx = np.minimum(np.maximum(idx, 0), len(self.segments) - 1)
         safe = np.where(measure[idx] > 0, measure[idx], 1.0)
-        frac = np.clip((sigma - cum[idx]) / safe, 0.0, 1.0)
+        frac = np.minimum(np.maximum((sigma - cum[idx]) / safe, 0.0), 1.0)
         for i, seg in enumerate(self.segments):
             m = idx == i
             if m.any():
-                out[m, :3] = _advance(np.repeat(self._starts[i : i + 1], m.sum(), 0), seg, frac[m])
+                out[m, :3] = _advance(starts[idx[m]], seg, frac[m])
         return out
 
     def pose_at_cost(self, c: float) -> NDArray[np.float64]:
@@ -224,7 +237,7 @@ def _advance(p0: NDArray[np.float64], seg: Segment, frac: NDArray[np.float64]) -
     """Poses (N, 3) reached from ``p0`` (N, 3) after the fraction ``frac`` (N,) of ``seg``."""
     d = seg.direction * seg.length * frac
     phi = seg.turn * frac
-    out = np.empty_like(p0)
+    out = np.empty((p0.shape[0], 3))
     if seg.kind is Kind.FREE:
         course = seg.course or 0.0
         out[:, 0] = p0[:, 0] + d * math.cos(course)
