@@ -1,0 +1,257 @@
+"""Reeds-Shepp steering: lengths against OMPL, and the paths' geometry checked independently."""
+
+from __future__ import annotations
+
+import doctest
+import itertools
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from pathviz.steering import dubins, reeds_shepp
+from pathviz.steering.base import Kind, LocalPath
+from pathviz.steering.dubins import dubins_distance, dubins_path
+from pathviz.steering.reeds_shepp import (
+    reeds_shepp_distance,
+    reeds_shepp_lower_bound,
+    reeds_shepp_path,
+)
+
+ob = pytest.importorskip("ompl.base")
+
+RADII = (0.05, 0.4, 1.0, 3.7)
+REL = 1e-6
+ABS = 1e-7
+
+
+# -- helpers ---------------------------------------------------------------------------------
+def integrate(path: LocalPath) -> np.ndarray:
+    """The pose reached by chaining the segments' motions from ``path.start`` (own formulas)."""
+    x, y, th = (float(v) for v in path.start[:3])
+    r = path.radius
+    for seg in path.segments:
+        s = seg.direction * seg.length
+        if seg.kind is Kind.STRAIGHT:
+            assert seg.turn == 0.0
+            x, y = x + s * math.cos(th), y + s * math.sin(th)
+            continue
+        side = 1.0 if seg.kind is Kind.LEFT else -1.0
+        assert seg.kind in (Kind.LEFT, Kind.RIGHT)
+        assert seg.turn == pytest.approx(side * s / r, rel=1e-12, abs=1e-15)
+        th1 = th + side * s / r
+        x += side * r * (math.sin(th1) - math.sin(th))
+        y -= side * r * (math.cos(th1) - math.cos(th))
+        th = th1
+    return np.array([x, y, th])
+
+
+def wrapped(a: float) -> float:
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+def assert_reaches(path: LocalPath, goal: np.ndarray) -> None:
+    end = integrate(path)
+    r = path.radius
+    assert math.hypot(end[0] - goal[0], end[1] - goal[1]) <= 1e-9 * max(r, 1.0)
+    assert abs(wrapped(end[2] - goal[2])) <= 1e-9
+
+
+def word_set() -> set[str]:
+    """The 48 Reeds-Shepp words spelled from the nine groups, independently of the solver."""
+    bases = [  # left-first words with their driving directions
+        ("LRL", "+-+"), ("LRL", "++-"), ("LRL", "+--"),  # C|C|C, CC|C, C|CC
+        ("LSL", "+++"), ("LSR", "+++"),  # CSC
+        ("LRLR", "++--"), ("LRLR", "+--+"),  # CCu|CuC, C|CuCu|C
+        ("LRSL", "+---"), ("LRSR", "+---"),  # C|C(pi/2)SC
+        ("LSRL", "+++-"), ("LSLR", "+++-"),  # CSC(pi/2)|C
+        ("LRSLR", "+---+"),  # C|C(pi/2)SC(pi/2)|C
+    ]
+    swap = str.maketrans("LR", "RL")
+    flip = str.maketrans("+-", "-+")
+    out = set()
+    for letters, signs in bases:
+        for mirror, timeflip in itertools.product((False, True), repeat=2):
+            ls = letters.translate(swap) if mirror else letters
+            ss = signs.translate(flip) if timeflip else signs
+            out.add("".join(a + b for a, b in zip(ls, ss, strict=True)))
+    return out
+
+
+WORDS = word_set()
+
+
+def ompl_lengths(radius: float, q0: np.ndarray, q1: np.ndarray) -> np.ndarray:
+    space = ob.ReedsSheppStateSpace(radius)
+    a, b = space.allocState(), space.allocState()
+    out = np.empty(len(q0))
+    for i in range(len(q0)):
+        a.setX(q0[i, 0]), a.setY(q0[i, 1]), a.setYaw(q0[i, 2])
+        b.setX(q1[i, 0]), b.setY(q1[i, 1]), b.setYaw(q1[i, 2])
+        out[i] = space.distance(a, b)
+    return out
+
+
+def pose_pairs(rng: np.random.Generator, radius: float, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """``n`` pose pairs: 7/12 uniform at scales from 0.01 r to 100 r, 5/12 degenerate.
+
+    The degenerate kinds are the same pose, the same position with another heading, goals on the
+    start's line of travel (ahead or behind), goals beside the start at distances where word
+    families meet, and goals within 1e-7 r of the start.
+    """
+    k = n // 12
+
+    def poses(m: int, spread: float) -> np.ndarray:
+        return np.column_stack([rng.uniform(-spread, spread, (m, 2)), rng.uniform(-7, 7, m)])
+
+    q0 = poses(12 * k, 5 * radius)
+    scales = np.repeat([0.01, 0.1, 0.5, 1.0, 2.0, 5.0, 100.0], k)[:, None] * [1.0, 1.0, 0.0]
+    uniform = q0[: 7 * k] + poses(7 * k, 1.0) * (scales + [0.0, 0.0, 1.0])
+    same, other, along, side, tiny = (q0[(7 + j) * k : (8 + j) * k].copy() for j in range(5))
+    other[:, 2] += rng.choice([np.pi, -np.pi, np.pi / 2, 2 * np.pi, 1e-7, 3.0], k)
+    d = rng.choice([1e-9, 1e-5, 0.3, 2.0, 40.0], k) * radius * rng.choice([-1.0, 1.0], k)
+    along[:, 0] += d * np.cos(along[:, 2])
+    along[:, 1] += d * np.sin(along[:, 2])
+    along[:, 2] += rng.choice([0.0, np.pi, -2 * np.pi, 4 * np.pi], k)
+    d = rng.choice([1.0, 2.0, 4.0, 2 * math.sqrt(5), 6.0], k) * radius * rng.choice([-1, 1], k)
+    side[:, 0] -= d * np.sin(side[:, 2])
+    side[:, 1] += d * np.cos(side[:, 2])
+    side[:, 2] += rng.choice([0.0, np.pi, np.pi / 2], k)
+    tiny += rng.normal(0.0, 1e-7 * radius, tiny.shape)
+    return q0, np.concatenate([uniform, same, other, along, side, tiny])
+
+
+# -- OMPL oracle -----------------------------------------------------------------------------
+@pytest.mark.parametrize("radius", RADII)
+def test_lengths_match_ompl(radius: float) -> None:
+    """12,000 pairs over four radii agree with OMPL to 1e-6 relative and are never longer.
+
+    The absolute floor of 1e-7 r covers goals within ~1e-6 r of the start, whose length is
+    ill-conditioned: a heading rounding error e changes it by about sqrt(e) r. Where OMPL is
+    longer by more than that, it is near-straight motions whose arcs (~1e-13 r) come out of
+    rounding with the wrong sign and fail OMPL's tighter sign test; our path must then
+    still reach the goal, and it is the straight line.
+    """
+    rng = np.random.default_rng(int(radius * 1000))
+    q0, q1 = pose_pairs(rng, radius, 3000)
+    mine = np.array([reeds_shepp_distance(q0[i], q1[i : i + 1], radius)[0] for i in range(len(q0))])
+    ref = ompl_lengths(radius, q0, q1)
+    tol = REL * ref + ABS * radius
+    assert np.all(mine <= ref + tol), "never longer than OMPL"
+    ompl_longer = np.flatnonzero(mine < ref - tol)
+    for i in ompl_longer:
+        assert_reaches(reeds_shepp_path(q0[i], q1[i], radius), q1[i])
+        euclid = math.hypot(*(q1[i, :2] - q0[i, :2]))
+        assert euclid < 1e-4 * radius and mine[i] == pytest.approx(euclid, rel=1e-6)
+    assert ompl_longer.size <= 0.01 * len(q0)
+    conditioned = ref > 1e-3 * radius
+    assert np.max(np.abs(mine - ref)[conditioned] / ref[conditioned]) <= REL
+
+
+def test_batch_matches_single_path() -> None:
+    rng = np.random.default_rng(7)
+    q0, q1 = pose_pairs(rng, 1.3, 400)
+    for start in q0[:5]:
+        batch = reeds_shepp_distance(start, q1, 1.3)
+        single = [reeds_shepp_path(start, g, 1.3).length for g in q1[::7]]
+        np.testing.assert_allclose(batch[::7], single, rtol=1e-12, atol=1e-12)
+
+
+def test_distance_to_itself_is_zero() -> None:
+    rng = np.random.default_rng(3)
+    q = np.column_stack([rng.uniform(-50, 50, (500, 2)), rng.uniform(-20, 20, 500)])
+    for p in q[:50]:
+        assert reeds_shepp_distance(p, p[None], 0.7)[0] == 0.0
+        assert reeds_shepp_path(p, p, 0.7).segments == ()
+    for p in q:
+        shifted = p + [0.0, 0.0, 2 * np.pi]
+        assert reeds_shepp_distance(p, shifted[None], 0.7)[0] <= 1e-12
+
+
+def test_known_values() -> None:
+    d = reeds_shepp_distance([0, 0, 0], [[0, 0, np.pi], [-5, 0, 0], [0, 0, np.pi / 2]], 2.0)
+    assert d[0] == pytest.approx(2 * np.pi)  # C|C|C turn around on the spot
+    assert d[1] == pytest.approx(5.0)
+    assert reeds_shepp_path([0, 0, 0], [-5, 0, 0], 2.0).segments[0].direction == -1
+
+
+def test_input_forms() -> None:
+    d = reeds_shepp_distance((1, 2, 3), [4, 5, 6], 1.0)
+    assert d.shape == (1,)
+    assert reeds_shepp_distance([0, 0, 0], np.empty((0, 3)), 1.0).shape == (0,)
+    extra = reeds_shepp_distance([0, 0, 0, 9], [[1, 1, 1, 9]], 1.0)
+    assert extra[0] == pytest.approx(reeds_shepp_distance([0, 0, 0], [[1, 1, 1]], 1.0)[0])
+    p = reeds_shepp_path([0, 0, 0.5], [1, 1, 7.0], 1.0)
+    assert p.end[2] == pytest.approx(wrapped(7.0)) and -np.pi <= p.end[2] < np.pi
+    with pytest.raises(ValueError):
+        reeds_shepp_distance([0, 0, 0], [[1, 1, 1]], 0.0)
+    with pytest.raises(ValueError):
+        reeds_shepp_path([0, 0, 0], [1, 1, 1], -1.0)
+
+
+def test_all_48_words_occur() -> None:
+    rng = np.random.default_rng(11)
+    goals = np.column_stack([rng.uniform(-4, 4, (6000, 2)), rng.uniform(-np.pi, np.pi, 6000)])
+    seen = {reeds_shepp_path([0, 0, 0], g, 1.0).word for g in goals}
+    assert seen <= WORDS
+    assert len(WORDS) == 48
+    assert len(seen) >= 44  # the rarest CCu|CuC words need luck
+
+
+def test_doctests() -> None:
+    for mod in (reeds_shepp, dubins):
+        assert doctest.testmod(mod).failed == 0
+
+
+# -- properties ------------------------------------------------------------------------------
+coord = st.floats(-30.0, 30.0, allow_nan=False)
+heading = st.floats(-20.0, 20.0, allow_nan=False)
+pose = st.tuples(coord, coord, heading).map(np.array)
+radius_st = st.sampled_from([0.2, 1.0, 2.5, 10.0])
+near = st.tuples(st.floats(-3, 3), st.floats(-3, 3), heading).map(np.array)
+
+
+@settings(max_examples=300, deadline=None)
+@given(pose, st.one_of(pose, near), radius_st)
+def test_path_reaches_goal(q0: np.ndarray, q1: np.ndarray, radius: float) -> None:
+    path = reeds_shepp_path(q0, q1, radius)
+    assert path.word in WORDS
+    assert_reaches(path, q1)
+    samples = path.sample(0.05 * radius)
+    assert np.allclose(samples[0], [q0[0], q0[1], wrapped(q0[2])])
+    assert np.allclose(samples[-1, :2], q1[:2], rtol=0, atol=1e-9 * radius)
+    assert abs(wrapped(samples[-1, 2] - q1[2])) <= 1e-9
+    if len(samples) > 1:  # curvature and speed bounds between consecutive samples
+        step = path.length / (len(samples) - 1)
+        dth = np.abs(np.angle(np.exp(1j * np.diff(samples[:, 2]))))
+        assert np.all(dth <= step / radius * (1 + 1e-9) + 1e-12)
+        moved = np.hypot(*np.diff(samples[:, :2], axis=0).T)
+        assert np.all(moved <= step * (1 + 1e-9) + 1e-12)
+    # cusps: direction changes between consecutive non-empty segments, at most two in any word
+    signs = [s.direction for s in path.segments]
+    assert path.cusps == sum(a != b for a, b in itertools.pairwise(signs)) <= 2
+    assert path.length == pytest.approx(reeds_shepp_distance(q0, q1[None], radius)[0], rel=1e-12)
+
+
+@settings(max_examples=300, deadline=None)
+@given(pose, st.one_of(pose, near), radius_st)
+def test_metric_properties(q0: np.ndarray, q1: np.ndarray, radius: float) -> None:
+    d = reeds_shepp_distance(q0, q1[None], radius)[0]
+    back = reeds_shepp_distance(q1, q0[None], radius)[0]
+    assert d == pytest.approx(back, rel=1e-9, abs=1e-12)
+    assert d <= dubins_distance(q0, q1[None], radius)[0] * (1 + 1e-12) + 1e-12
+    assert d <= dubins_path(q0, q1, radius).length * (1 + 1e-12) + 1e-12
+    euclid = math.hypot(q1[0] - q0[0], q1[1] - q0[1])
+    assert d >= euclid * (1 - 1e-12) - 1e-12
+    assert d >= reeds_shepp_lower_bound(q0, q1[None], radius)[0] * (1 - 1e-12) - 1e-12
+
+
+@settings(max_examples=200, deadline=None)
+@given(pose, st.one_of(pose, near), radius_st, st.sampled_from([0.01, 0.5, 3.0, 1000.0]))
+def test_scaling(q0: np.ndarray, q1: np.ndarray, radius: float, s: float) -> None:
+    scale = np.array([s, s, 1.0])
+    d = reeds_shepp_distance(q0, q1[None], radius)[0]
+    ds = reeds_shepp_distance(q0 * scale, (q1 * scale)[None], radius * s)[0]
+    assert ds == pytest.approx(s * d, rel=1e-9, abs=1e-12 * s)
