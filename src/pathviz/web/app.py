@@ -1,0 +1,92 @@
+"""The FastAPI application: ``create_app(settings)`` builds it, ``serve()`` runs it with uvicorn."""
+
+from __future__ import annotations
+
+import socket
+import sys
+from pathlib import Path
+
+from fastapi import FastAPI
+from fastapi.staticfiles import StaticFiles
+from fastapi.templating import Jinja2Templates
+
+from pathviz.web.assets import asset_dir
+from pathviz.web.errors import BodyLimit, install_error_handlers
+from pathviz.web.limits import RunLimiter
+from pathviz.web.routes import api, pages, scenarios, stream
+from pathviz.web.settings import Settings
+from pathviz.web.store import ScenarioStore
+
+__all__ = ["create_app", "app_from_env", "serve", "url_for_host"]
+
+DESCRIPTION = """Plan paths for nonholonomic robots with sampling-based planners.
+
+REST endpoints return JSON; errors are `{"detail": [{"loc": [...], "msg": "..."}]}` with `loc`
+relative to the request body (422 for a bad field, 413 for a body or scenario over the limits,
+400 for unparseable JSON, 429 when too many runs are going on). The WebSocket `/ws/plan` streams
+a run's events as they happen: see docs/protocol.md.
+"""
+
+
+def create_app(settings: Settings | None = None) -> FastAPI:
+    """A new application; each has its own settings, scenario store and run limits."""
+    settings = settings if settings is not None else Settings()
+    static_dir = asset_dir("static", settings.static_dir)
+    templates_dir = asset_dir("templates", settings.templates_dir)
+    app = FastAPI(title="pathviz", version="0.1.0", description=DESCRIPTION)
+    app.state.settings = settings
+    app.state.store = ScenarioStore(settings.resolved_db_path())
+    app.state.limiter = RunLimiter(settings.max_runs, settings.max_runs_per_client)
+    app.state.templates_dir = templates_dir
+    templates = Jinja2Templates(directory=templates_dir)
+    templates.env.globals["has_static"] = lambda path: (static_dir / path).is_file()
+    app.state.templates = templates
+    app.add_middleware(BodyLimit, max_bytes=settings.max_body_bytes)
+    install_error_handlers(app)
+    app.mount("/static", StaticFiles(directory=static_dir, check_dir=False), name="static")
+    for module in (api, scenarios, stream, pages):
+        app.include_router(module.router)
+    return app
+
+
+def app_from_env() -> FastAPI:
+    """Factory for ``uvicorn --factory pathviz.web.app:app_from_env`` (settings from PATHVIZ_*)."""
+    return create_app(Settings())
+
+
+def url_for_host(host: str, port: int) -> str:
+    """The address to open in a browser for a server bound to ``host``.
+
+    >>> url_for_host("0.0.0.0", 8000), url_for_host("::1", 80)
+    ('http://127.0.0.1:8000/', 'http://[::1]:80/')
+    """
+    shown = {"0.0.0.0": "127.0.0.1", "::": "::1", "": "127.0.0.1"}.get(host, host)
+    if ":" in shown:
+        shown = f"[{shown}]"
+    return f"http://{shown}:{port}/"
+
+
+def _bind(host: str, port: int) -> socket.socket:
+    family = socket.AF_INET6 if ":" in host else socket.AF_INET
+    sock = socket.socket(family, socket.SOCK_STREAM)
+    sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+    sock.bind((host, port))
+    sock.set_inheritable(True)
+    return sock
+
+
+def serve(host: str = "127.0.0.1", port: int = 8000, db: str | None = None) -> None:
+    """Run the server until interrupted; writes the URL to open on stdout first.
+
+    ``port`` 0 picks a free port; ``db`` is the SQLite file for saved scenarios (default in the
+    user's data directory).
+    """
+    import uvicorn
+
+    settings = Settings(db_path=Path(db)) if db else Settings()
+    app = create_app(settings)
+    sock = _bind(host, port)
+    config = uvicorn.Config(app, ws_max_size=4 * settings.max_body_bytes, log_level="info")
+    sys.stdout.write(f"pathviz is running at {url_for_host(host, sock.getsockname()[1])}\n")
+    sys.stdout.flush()
+    uvicorn.Server(config).run(sockets=[sock])

@@ -1,0 +1,39 @@
+"""Annotated dependency aliases for the handlers."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from fastapi import Depends
+from fastapi.templating import Jinja2Templates
+from starlette.requests import HTTPConnection
+
+from pathviz.web.limits import RunLimiter
+from pathviz.web.settings import Settings, get_settings
+from pathviz.web.store import ScenarioStore
+
+__all__ = ["SettingsDep", "StoreDep", "TemplatesDep", "LimiterDep", "ClientDep"]
+
+
+def get_store(conn: HTTPConnection) -> ScenarioStore:
+    return conn.app.state.store
+
+
+def get_templates(conn: HTTPConnection) -> Jinja2Templates:
+    return conn.app.state.templates
+
+
+def get_limiter(conn: HTTPConnection) -> RunLimiter:
+    return conn.app.state.limiter
+
+
+def get_client(conn: HTTPConnection) -> str:
+    """The client's address (runs are limited per address)."""
+    return conn.client.host if conn.client else "unknown"
+
+
+SettingsDep = Annotated[Settings, Depends(get_settings)]
+StoreDep = Annotated[ScenarioStore, Depends(get_store)]
+TemplatesDep = Annotated[Jinja2Templates, Depends(get_templates)]
+LimiterDep = Annotated[RunLimiter, Depends(get_limiter)]
+ClientDep = Annotated[str, Depends(get_client)]

@@ -1,0 +1,81 @@
+"""Messages a client sends on ``/ws/plan``: JSON objects told apart by ``type``."""
+
+from __future__ import annotations
+
+import json
+from typing import Any, Literal
+
+from pydantic import Field, ValidationError
+
+from pathviz.web.schemas import PlanSettings, Strict
+
+__all__ = ["PlanMessage", "StepMessage", "SpeedMessage", "Control", "MESSAGES", "BadMessage",
+           "parse_message"]
+
+Speed = float | None
+
+
+class PlanMessage(PlanSettings):
+    type: Literal["plan"]
+    speed: Speed = Field(None, gt=0, description="Events per second; null: as fast as possible")
+    paused: bool = Field(False, description="Start paused (then step or resume)")
+
+
+class StepMessage(Strict):
+    type: Literal["step"]
+    count: int = Field(1, ge=1, le=1_000_000, description="Events to deliver before pausing")
+
+
+class SpeedMessage(Strict):
+    type: Literal["speed"]
+    events_per_second: Speed = Field(None, gt=0)
+
+
+class Control(Strict):
+    """``pause``, ``resume``, ``cancel`` and ``ping`` carry nothing else."""
+
+    type: Literal["pause", "resume", "cancel", "ping"]
+
+
+MESSAGES: dict[str, type[Strict]] = {
+    "plan": PlanMessage, "step": StepMessage, "speed": SpeedMessage,
+    **{name: Control for name in ("pause", "resume", "cancel", "ping")},
+}
+
+
+class BadMessage(Exception):
+    """A message the server cannot act on; ``code`` 400 (not understood) or 422 (a bad field)."""
+
+    def __init__(self, message: str, code: int = 400, loc: list[Any] | None = None) -> None:
+        super().__init__(message)
+        self.message, self.code, self.loc = message, code, loc or []
+
+
+def parse_message(text: str) -> Strict:
+    """Decode and check one message; raises :class:`BadMessage`.
+
+    >>> parse_message('{"type": "step", "count": 3}').count
+    3
+    >>> parse_message('{"type": "speed", "events_per_second": null}').events_per_second is None
+    True
+    """
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise BadMessage(f"not valid JSON: {exc.msg} at column {exc.colno}") from None
+    if not isinstance(data, dict):
+        raise BadMessage("a message is a JSON object with a 'type'")
+    kind = data.get("type")
+    if not isinstance(kind, str):
+        raise BadMessage("a message needs a 'type' (a string)", loc=["type"])
+    model = MESSAGES.get(kind)
+    if model is None:
+        known = ", ".join(sorted(MESSAGES))
+        raise BadMessage(f"unknown message type {kind!r} (known: {known})", loc=["type"])
+    try:
+        return model.model_validate(data)
+    except ValidationError as exc:
+        first = exc.errors(include_url=False)[0]
+        loc = list(first["loc"])
+        where = ".".join(map(str, loc)) or "message"
+        raise BadMessage(f"{where}: {first['msg']}", 422, loc) from None

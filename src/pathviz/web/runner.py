@@ -1,0 +1,205 @@
+"""A planner run in its own thread, handing JSON-encoded events to the event loop in chunks.
+
+The worker thread builds the run, steps the planner's generator and encodes each event; it puts
+chunks of encoded events into a bounded :class:`asyncio.Queue`, blocking while the queue is full
+(so a slow client slows its planner down instead of filling memory). Setting ``term.cancel``
+makes the planner finish with ``stopped``; :meth:`EventPump.abandon` also tells the worker that
+nobody reads any more, and it ends within a fraction of a second.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import concurrent.futures
+import json
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any, TypeVar
+
+from pathviz.events import Finished, SolutionFound
+from pathviz.params import resolve
+from pathviz.problem import Termination
+from pathviz.run import get_planner, plan
+from pathviz.scenario import Scenario
+from pathviz.web.limits import Slot
+
+__all__ = ["EventPump", "Started", "Chunk", "Failed", "Item", "run_in_thread", "run_bounded",
+           "encode"]
+
+T = TypeVar("T")
+_POLL_S = 0.1
+
+
+def encode(obj: Any) -> str:
+    """Compact JSON text."""
+    return json.dumps(obj, separators=(",", ":"))
+
+
+@dataclass(frozen=True, slots=True)
+class Started:
+    params: dict[str, Any]
+
+
+@dataclass(frozen=True, slots=True)
+class Chunk:
+    texts: list[str]
+    finished: dict[str, Any] | None = None  # set on the chunk that ends the run
+    solution: dict[str, Any] | None = None  # with ``finished``: the solution event, if any
+
+
+@dataclass(frozen=True, slots=True)
+class Failed:
+    error: BaseException
+
+
+Item = Started | Chunk | Failed
+
+
+@dataclass(slots=True)
+class EventPump:
+    """One run: ``start()``, then ``await get()``: Started (or Failed), then Chunks to the end."""
+
+    scenario: Scenario
+    planner: str
+    params: dict[str, Any]
+    seed: int
+    slot: Slot | None = None
+    chunk_events: int = 256
+    chunk_seconds: float = 0.01
+    depth: int = 4
+    name: str = "pathviz-run"
+    term: Termination = field(default_factory=Termination)
+    queue: asyncio.Queue[Item] = field(init=False)
+    thread: threading.Thread = field(init=False)
+    _loop: asyncio.AbstractEventLoop = field(init=False)
+    _abandoned: threading.Event = field(init=False, default_factory=threading.Event)
+
+    def __post_init__(self) -> None:
+        self._loop = asyncio.get_running_loop()
+        self.queue = asyncio.Queue(maxsize=self.depth)
+        self.thread = threading.Thread(target=self._work, name=self.name, daemon=True)
+
+    def start(self) -> None:
+        self.thread.start()
+
+    def cancel(self) -> None:
+        """Ask the planner to stop; it still reports its ``finished`` event."""
+        self.term.cancel.set()
+
+    def abandon(self) -> None:
+        """Stop the planner and the worker; nothing more is read from the queue."""
+        self.term.cancel.set()
+        self._abandoned.set()
+
+    async def get(self) -> Item:
+        return await self.queue.get()
+
+    def get_nowait(self) -> Item | None:
+        try:
+            return self.queue.get_nowait()
+        except asyncio.QueueEmpty:
+            return None
+
+    # -- worker thread ------------------------------------------------------------------------
+    def _put(self, item: Item) -> bool:
+        try:
+            fut = asyncio.run_coroutine_threadsafe(self.queue.put(item), self._loop)
+        except RuntimeError:  # the loop is closed
+            return False
+        while True:
+            try:
+                fut.result(timeout=_POLL_S)
+                return True
+            except concurrent.futures.TimeoutError:
+                if self._abandoned.is_set():
+                    fut.cancel()
+                    return False
+            except concurrent.futures.CancelledError:
+                return False
+
+    def _work(self) -> None:
+        try:
+            try:
+                values = resolve(get_planner(self.planner).params, self.params)
+                events = plan(self.scenario, self.planner, self.params, self.seed, self.term)
+            except Exception as exc:  # bad input: reported to the client
+                self._put(Failed(exc))
+                return
+            try:
+                if self._put(Started(values)) and not self._pump(events):
+                    self._put(Failed(RuntimeError("the planner ended without a finished event")))
+            finally:
+                events.close()
+        except Exception as exc:  # a bug in a planner must not kill the server
+            self._put(Failed(exc))
+        finally:
+            if self.slot is not None:
+                self.slot.release()
+
+    def _pump(self, events: Any) -> bool:
+        """Hand all events over; False if the stream ended without a Finished event."""
+        buf: list[str] = []
+        solution: dict[str, Any] | None = None
+        flushed = time.perf_counter()
+        for ev in events:
+            if self._abandoned.is_set():
+                return True
+            d = ev.to_dict()
+            buf.append(encode(d))
+            if isinstance(ev, SolutionFound):
+                solution = d
+            elif isinstance(ev, Finished):
+                self._put(Chunk(buf, d, solution))
+                return True
+            now = time.perf_counter()
+            if len(buf) >= self.chunk_events or now - flushed >= self.chunk_seconds:
+                if not self._put(Chunk(buf)):
+                    return True
+                buf = []
+                flushed = now
+        return self._abandoned.is_set()
+
+
+async def run_in_thread(fn: Callable[[], T], name: str = "pathviz-worker") -> T:
+    """Run ``fn`` in a new daemon thread and await its result without blocking the loop."""
+    loop = asyncio.get_running_loop()
+    fut: asyncio.Future[T] = loop.create_future()
+
+    def settle(ok: bool, value: Any) -> None:
+        if not fut.done():
+            fut.set_result(value) if ok else fut.set_exception(value)
+
+    def work() -> None:
+        try:
+            result: Any = fn()
+            ok = True
+        except BaseException as exc:
+            result, ok = exc, False
+        try:
+            loop.call_soon_threadsafe(settle, ok, result)
+        except RuntimeError:
+            pass  # loop gone
+
+    threading.Thread(target=work, name=name, daemon=True).start()
+    return await fut
+
+
+async def run_bounded(fn: Callable[[Termination], T], term: Termination, timeout_s: float,
+                      grace_s: float, slot: Slot | None = None) -> T:
+    """Run ``fn(term)`` in a thread; past ``timeout_s`` set ``term.cancel`` and wait ``grace_s``."""
+
+    def work() -> T:
+        try:
+            return fn(term)
+        finally:
+            if slot is not None:
+                slot.release()
+
+    fut = asyncio.ensure_future(run_in_thread(work, "pathviz-plan"))
+    try:
+        return await asyncio.wait_for(asyncio.shield(fut), timeout_s)
+    except TimeoutError:
+        term.cancel.set()
+        return await asyncio.wait_for(fut, grace_s)

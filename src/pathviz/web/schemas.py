@@ -1,0 +1,156 @@
+"""Wire models of the REST API: strict request bodies and documented responses.
+
+Scenarios travel as plain JSON objects and are checked by :func:`pathviz.scenario.parse_scenario`,
+so that REST, WebSocket, CLI and files share one set of rules and error messages.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict, Field
+
+__all__ = [
+    "Strict",
+    "SCENARIO_FIELD",
+    "SCENARIO_DOC",
+    "SCENARIO_EXAMPLE",
+    "PlanSettings",
+    "PlanRequest",
+    "SaveRequest",
+    "Saved",
+    "Solution",
+    "PlanResponse",
+    "ValidateResponse",
+    "ErrorItem",
+    "ErrorResponse",
+    "FieldInfo",
+    "ModelInfo",
+    "ParamInfo",
+    "PlannerInfo",
+    "ExampleInfo",
+]
+
+SEED_MAX = 2**63 - 1
+
+
+class Strict(BaseModel):
+    """No coercion (``false`` is not 0, ``"1"`` is not 1) and no unknown fields."""
+
+    model_config = ConfigDict(strict=True, extra="forbid")
+
+
+SCENARIO_DOC = "A scenario in the file format of the bundled examples (GET /api/examples/{name})"
+SCENARIO_EXAMPLE: dict[str, Any] = {
+    "bounds": [0, 0, 10, 10], "obstacles": [[[4, 4], [6, 4], [6, 6], [4, 6]]],
+    "robot": {"model": "holonomic", "footprint": [[0.3, 0], [0, 0.3], [-0.3, 0], [0, -0.3]]},
+    "start": [1, 1, 0], "goal": [9, 9, 0],
+}
+SCENARIO_FIELD = Field(description=SCENARIO_DOC, examples=[SCENARIO_EXAMPLE])
+
+
+class PlanSettings(Strict):
+    """A scenario and how to plan it."""
+
+    scenario: dict[str, Any] = SCENARIO_FIELD
+    planner: str = Field("rrt-connect", description="A name from GET /api/planners")
+    params: dict[str, Any] = Field(default_factory=dict,
+                                   description="Planner parameters; defaults for those left out")
+    seed: int = Field(0, ge=0, le=SEED_MAX, description="Random seed: same seed, same run")
+
+
+class PlanRequest(PlanSettings):
+    include_tree: bool = Field(False, description="Also return every event of the run")
+
+
+class SaveRequest(PlanSettings):
+    """A scene plus its planner settings, as saved and loaded."""
+
+
+class Saved(BaseModel):
+    id: str = Field(description="Short random id")
+    url: str = Field(description="Page that opens the applet with this scenario")
+
+
+class Solution(BaseModel):
+    segments: list[dict[str, Any]] = Field(description="Local paths from start to goal")
+    poses: list[list[float]] = Field(description="Poses along the path")
+    length: float
+    cost: float
+    raw_length: float = Field(description="Length before shortcutting")
+
+
+class PlanResponse(BaseModel):
+    solved: bool
+    status: str = Field(description="solved, no_path or stopped")
+    reason: str
+    stats: dict[str, Any]
+    solution: Solution | None
+    tree: list[dict[str, Any]] | None = Field(None, description="All events, if include_tree")
+
+
+class ErrorItem(BaseModel):
+    loc: list[str | int] = Field(description="Path to the offending field of the body")
+    msg: str
+
+
+class ErrorResponse(BaseModel):
+    detail: list[ErrorItem] | str
+
+
+class ValidateResponse(BaseModel):
+    valid: bool
+    errors: list[ErrorItem]
+    start_free: bool | None = None
+    goal_free: bool | None = None
+    start_reason: str | None = None
+    goal_reason: str | None = None
+    cspace_obstacles: list[list[list[float]]] = Field(
+        default_factory=list, description="Obstacles grown by the robot's radius")
+    bounding_boxes: list[list[float]] = Field(
+        default_factory=list, description="xmin, ymin, xmax, ymax of each obstacle")
+    robot_radius: float | None = Field(None, description="Circumscribed radius of the footprint")
+
+
+class FieldInfo(BaseModel):
+    name: str = Field(description="Field of the scenario's robot block (dotted for trailer.*)")
+    type: str
+    required: bool
+    min: float | None = None
+    max: float | None = None
+    exclusive_min: bool = False
+    exclusive_max: bool = False
+    unit: str = ""
+
+
+class ModelInfo(BaseModel):
+    name: str
+    description: str
+    pose_dim: int = Field(description="Values in a pose: x, y, theta (and the hitch angle)")
+    fields: list[FieldInfo] = Field(description="Robot fields this model needs besides footprint")
+    available: bool = Field(description="Whether this server can plan for this model")
+
+
+class ParamInfo(BaseModel):
+    name: str
+    type: str
+    default: Any
+    min: int | float | None
+    max: int | float | None
+    description: str
+    unit: str
+
+
+class PlannerInfo(BaseModel):
+    name: str
+    label: str
+    summary: str
+    multi_query: bool = False
+    params: list[ParamInfo]
+
+
+class ExampleInfo(BaseModel):
+    name: str
+    description: str
+    model: str
+    solvable: bool | None

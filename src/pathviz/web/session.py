@@ -1,0 +1,132 @@
+"""One WebSocket connection on ``/ws/plan``: reads messages, owns the run, reports errors."""
+
+from __future__ import annotations
+
+import asyncio
+import logging
+from typing import Any
+
+from starlette.websockets import WebSocket, WebSocketDisconnect
+
+from pathviz.scenario import ScenarioError
+from pathviz.web.limits import RunLimiter, TooManyRuns
+from pathviz.web.messages import BadMessage, PlanMessage, SpeedMessage, StepMessage, parse_message
+from pathviz.web.planning import InputError, prepare
+from pathviz.web.playback import StreamRun
+from pathviz.web.runner import EventPump, encode
+from pathviz.web.settings import Settings
+
+__all__ = ["StreamSession"]
+
+log = logging.getLogger(__name__)
+
+
+class StreamSession:
+    """Serves one client: at most one run at a time (a new ``plan`` cancels the current run)."""
+
+    def __init__(self, ws: WebSocket, settings: Settings, limiter: RunLimiter, client: str) -> None:
+        self.ws, self.settings, self.limiter, self.client = ws, settings, limiter, client
+        self.lock = asyncio.Lock()
+        self.run: StreamRun | None = None
+        self.runs = 0
+
+    async def serve(self) -> None:
+        await self.ws.accept()
+        try:
+            while True:
+                msg = await self.ws.receive()
+                if msg["type"] == "websocket.disconnect":
+                    break
+                await self._handle(msg)
+        except (WebSocketDisconnect, RuntimeError):
+            pass
+        finally:
+            if self.run is not None:
+                self.run.abandon()
+
+    async def send(self, obj: dict[str, Any]) -> None:
+        async with self.lock:
+            await self.ws.send_text(encode(obj))
+
+    async def error(self, message: str, code: int, loc: list[Any] | None = None,
+                    run: int | None = None, errors: list[dict[str, Any]] | None = None) -> None:
+        await self.send({"type": "error", "message": message, "loc": loc or [], "code": code,
+                         "run": run, "errors": errors or []})
+
+    async def report(self, exc: BaseException, run: int | None = None) -> None:
+        """Turn an exception from checking or running a plan into an ``error`` message."""
+        if isinstance(exc, ScenarioError):
+            exc = InputError.from_scenario(exc)
+        if isinstance(exc, InputError):
+            first = exc.errors[0] if exc.errors else {"loc": [], "msg": str(exc)}
+            await self.error(str(exc), exc.status, first["loc"], run, exc.errors)
+        else:
+            log.exception("run %s failed", run, exc_info=exc)
+            await self.error(f"internal error: {type(exc).__name__}: {exc}", 500, run=run)
+
+    async def _handle(self, raw: dict[str, Any]) -> None:
+        text = raw.get("text")
+        if text is None:
+            try:
+                text = (raw.get("bytes") or b"").decode("utf-8")
+            except UnicodeDecodeError:
+                await self.error("messages are UTF-8 JSON text", 400)
+                return
+        if len(text) > self.settings.max_body_bytes or (
+                len(text.encode("utf-8")) > self.settings.max_body_bytes):
+            await self.error(f"message larger than {self.settings.max_body_bytes} bytes", 413)
+            return
+        try:
+            msg = parse_message(text)
+        except BadMessage as exc:
+            await self.error(exc.message, exc.code, exc.loc)
+            return
+        if isinstance(msg, PlanMessage):
+            await self._plan(msg)
+        elif msg.type == "ping":
+            await self.send({"type": "pong"})
+        else:
+            await self._control(msg)
+
+    async def _plan(self, msg: PlanMessage) -> None:
+        if self.run is not None and not self.run.done:
+            await self.run.stop()
+        try:
+            job = prepare(msg, self.settings)
+            slot = self.limiter.acquire(self.client)
+        except InputError as exc:
+            await self.report(exc)
+            return
+        except TooManyRuns as exc:
+            await self.error(str(exc), 429)
+            return
+        self.runs += 1
+        s = self.settings
+        pump = EventPump(job.scenario, job.planner, job.params, job.seed, slot,
+                         chunk_events=s.chunk_events, chunk_seconds=s.frame_interval_s / 2,
+                         depth=s.queue_chunks, name=f"pathviz-run-{id(self):x}-{self.runs}")
+        self.run = StreamRun(self.runs, pump, job.planner, job.seed, self.lock, self.ws.send_text,
+                             s, self.report, speed=msg.speed, paused=msg.paused)
+        self.run.start()
+
+    async def _control(self, msg: Any) -> None:
+        run = self.run
+        if run is None:
+            await self.error(f"no run to {msg.type}: send a plan first", 400, ["type"])
+            return
+        if run.done:
+            await self.send(run.state_message())
+            return
+        if isinstance(msg, StepMessage):
+            run.step(msg.count)  # the run reports "paused" after the stepped events
+            return
+        if isinstance(msg, SpeedMessage):
+            run.set_speed(msg.events_per_second)
+        elif msg.type == "pause":
+            run.pause()
+        elif msg.type == "resume":
+            run.resume()
+        elif msg.type == "cancel":
+            run.cancel()  # the run sends its result and "done"
+            return
+        await self.send(run.state_message())
