@@ -4,12 +4,14 @@ Broad phase, cheapest first:
 
 1. *Bounds*: a footprint is inside the (convex) bounds rectangle iff all its vertices are; one
    numpy comparison for the whole batch.
-2. *Clearance grid* (the seed's spatial partitioning, 2.2): at set-up, the distance from the centre
-   of every cell of a uniform grid to the nearest obstacle is computed once. A pose whose reference
-   point lies in a cell with clearance greater than the robot's circumscribed radius (its bounding
-   circle) plus half the cell diagonal cannot touch any obstacle: it is accepted without any
-   polygon test. In open parts of a scene that is almost every pose, at the cost of one array
-   lookup. A uniform grid beats a quadtree here because the lookup is a single vectorised index.
+2. *Clearance grid* (the seed's spatial partitioning, 2.2): at set-up every cell of a uniform grid
+   is classified once by its centre. A pose whose reference point lies in a cell farther than the
+   robot's circumscribed radius (its bounding circle) plus half the cell diagonal from every
+   obstacle cannot touch one: it is accepted without any polygon test. A pose in a cell closer
+   than the robot's inscribed radius (the largest disc about the reference point inside the
+   footprint) minus half the diagonal certainly collides. Only poses in the band between go on.
+   In open space and deep inside obstacles that is one array lookup per pose; a uniform grid beats
+   a quadtree here because the lookup is a single vectorised index.
 3. *STR-tree* of obstacle bounding boxes (shapely's STRtree, an R-tree) selects the few obstacles
    near each remaining footprint, and the exact polygon intersection test runs only on those pairs.
 
@@ -28,6 +30,7 @@ from numpy.typing import NDArray
 __all__ = ["CollisionChecker", "Collision", "BOUNDS"]
 
 BOUNDS = -1  # obstacle index reported when a footprint leaves the bounds
+_SOME = -3  # certainly collides (decided by the grid); the obstacle is found on demand
 
 
 @dataclass(frozen=True, slots=True)
@@ -49,11 +52,13 @@ class CollisionChecker:
     rho : radius of a circle about the pose's reference point containing every outline, metres.
     """
 
-    def __init__(self, bounds, obstacles, place, rho: float, cell: float | None = None) -> None:
+    def __init__(self, bounds, obstacles, place, rho: float, cell: float | None = None,
+                 inner: float = 0.0) -> None:
         self.bounds = np.asarray(bounds, dtype=np.float64)
         self.obstacles = [np.asarray(o, dtype=np.float64) for o in obstacles]
         self.place = place
         self.rho = float(rho)
+        self.inner = float(inner)
         self.checks = 0
         self.geoms = np.array([shapely.Polygon(o) for o in self.obstacles], dtype=object)
         if len(self.geoms):
@@ -67,43 +72,66 @@ class CollisionChecker:
         self.cell = float(cell or max(extent / 256.0, self.rho / 4.0, 1e-3))
         nx = max(1, math.ceil((xmax - xmin) / self.cell))
         ny = max(1, math.ceil((ymax - ymin) / self.cell))
+        self.safe = np.ones((nx, ny), dtype=bool)
+        self.doomed = np.zeros((nx, ny), dtype=bool)
         if not len(self.geoms):
-            self.safe = np.ones((nx, ny), dtype=bool)
             return
         cx = xmin + (np.arange(nx) + 0.5) * self.cell
         cy = ymin + (np.arange(ny) + 0.5) * self.cell
         gx, gy = np.meshgrid(cx, cy, indexing="ij")
-        margin = self.rho + self.cell * math.sqrt(0.5) + 1e-9
-        grown = shapely.buffer(shapely.union_all(self.geoms), margin, quad_segs=4)
+        half = self.cell * math.sqrt(0.5)
+        union = shapely.union_all(self.geoms)
+        margin = self.rho + half + 1e-9
+        grown = shapely.buffer(union, margin, quad_segs=4)
         # Vertices of the buffer's arcs lie on the true offset curve and its chords fall inside it:
         # pad by the chord's sagitta so the polygon contains the whole grown obstacle.
         grown = shapely.buffer(grown, margin * (1 - math.cos(math.pi / 16)), quad_segs=1)
         shapely.prepare(grown)
-        near = shapely.intersects_xy(grown, gx.ravel(), gy.ravel()).reshape(nx, ny)
-        self.safe = ~near
+        self.safe = ~shapely.intersects_xy(grown, gx.ravel(), gy.ravel()).reshape(nx, ny)
+        depth = self.inner - half - 1e-9
+        if self.inner > 0:
+            # Buffer polygons lie inside the true offset (chords cut arcs), so a centre inside
+            # them is truly within ``depth`` of an obstacle (or inside one, for depth < 0).
+            core = shapely.buffer(union, depth, quad_segs=4) if depth else union
+            if not core.is_empty:
+                shapely.prepare(core)
+                self.doomed = shapely.intersects_xy(core, gx.ravel(), gy.ravel()).reshape(nx, ny)
 
     def _hits(self, poses: NDArray[np.float64]) -> NDArray[np.int64]:
-        """Per pose: -2 free, -1 outside the bounds, else the index of an obstacle it touches."""
+        """Per pose: -2 free, -1 outside the bounds, -3 colliding, else the obstacle touched.
+
+        Footprint outlines are computed only for the poses that the reference point alone cannot
+        decide: near the bounds' edge, or in the grid's band around obstacles.
+        """
         n = poses.shape[0]
         self.checks += n
         hit = np.full(n, -2, dtype=np.int64)
-        outlines = self.place(poses)
         xmin, ymin, xmax, ymax = self.bounds
+        x, y, r = poses[:, 0], poses[:, 1], self.rho
+        near_edge = (x - xmin < r) | (xmax - x < r) | (y - ymin < r) | (ymax - y < r)
+        ix = np.minimum(((x - xmin) / self.cell).astype(np.int64), self.safe.shape[0] - 1)
+        iy = np.minimum(((y - ymin) / self.cell).astype(np.int64), self.safe.shape[1] - 1)
+        ix, iy = np.maximum(ix, 0), np.maximum(iy, 0)
+        band = ~self.safe[ix, iy]
+        look = np.flatnonzero(near_edge | band)
+        if look.size == 0:
+            return hit
+        sub = poses[look]
+        outlines = self.place(sub)
         for pts in outlines:
             out = ((pts[..., 0] < xmin) | (pts[..., 0] > xmax)
                    | (pts[..., 1] < ymin) | (pts[..., 1] > ymax)).any(axis=1)
-            hit[out] = -1
+            hit[look[out]] = BOUNDS
         if not len(self.geoms):
             return hit
-        ix = ((poses[:, 0] - xmin) / self.cell).astype(np.int64)
-        iy = ((poses[:, 1] - ymin) / self.cell).astype(np.int64)
-        ix = np.clip(ix, 0, self.safe.shape[0] - 1)
-        iy = np.clip(iy, 0, self.safe.shape[1] - 1)
-        todo = np.flatnonzero((hit == -2) & ~self.safe[ix, iy])
-        if todo.size == 0:
+        doomed = self.doomed[ix[look], iy[look]] & (hit[look] == -2)
+        hit[look[doomed]] = _SOME
+        todo_local = np.flatnonzero(band[look] & (hit[look] == -2))
+        if todo_local.size == 0:
             return hit
+        todo = look[todo_local]
         for pts in outlines:
-            polys = shapely.polygons(pts[todo])
+            polys = shapely.polygons(pts[todo_local])
             # Bounding-box candidates from the tree, then the exact test against the prepared
             # obstacle (much cheaper than a predicate query, which prepares every footprint).
             qi, oi = self.tree.query(polys)
@@ -130,7 +158,12 @@ class CollisionChecker:
         if bad.size == 0:
             return None
         i = int(bad[0])
-        return Collision(i, int(hits[i]))
+        obstacle = int(hits[i])
+        if obstacle == _SOME:  # decided by the grid: name the obstacle exactly
+            polys = [shapely.Polygon(o[0]) for o in self.place(poses[i : i + 1])]
+            found = [int(j) for g in polys for j in self.tree.query(g, predicate="intersects")]
+            obstacle = min(found) if found else BOUNDS
+        return Collision(i, obstacle)
 
     def cspace_obstacles(self, radius: float | None = None) -> list[NDArray[np.float64]]:
         """Obstacles grown by a disc of ``radius`` (default the circumscribed radius), as outlines.
