@@ -12,6 +12,7 @@ from pathviz.steering.base import LocalPath
 __all__ = ["PlanningSpace"]
 
 _BLOCK = 256
+_COARSE = 8
 
 
 class PlanningSpace:
@@ -59,6 +60,12 @@ class PlanningSpace:
         """None when the whole motion is free, else the first collision found (index into samples)."""
         poses = path.sample(self.resolution, self.model.rho)
         self.last_motion = poses
+        if len(poses) > 2 * _COARSE:
+            # Every _COARSE-th pose first: a colliding motion is usually rejected for a fraction
+            # of the work (OMPL checks in bisection order for the same reason).
+            coarse = self.checker.first_collision(poses[_COARSE::_COARSE])
+            if coarse is not None:
+                return Collision((coarse.index + 1) * _COARSE, coarse.obstacle)
         hit = self.checker.first_collision(poses[1:])
         return None if hit is None else Collision(hit.index + 1, hit.obstacle)
 

@@ -20,6 +20,10 @@ def wrap_to_pi(angle: ArrayLike) -> NDArray[np.float64]:
     >>> float(wrap_to_pi(np.pi))
     -3.141592653589793
     """
+    if isinstance(angle, float | int):
+        if -np.pi <= angle < np.pi:
+            return np.float64(angle)  # type: ignore[return-value]
+        return np.float64(np.mod(angle + np.pi, TWO_PI) - np.pi)  # type: ignore[return-value]
     a = np.asarray(angle, dtype=np.float64)
     wrapped = np.mod(a + np.pi, TWO_PI) - np.pi
     # Angles already in range come back bit for bit (exact endpoints stay exact).

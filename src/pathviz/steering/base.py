@@ -94,11 +94,12 @@ class LocalPath:
     def _starts(self) -> NDArray[np.float64]:
         """Pose at the start of each segment (and the integrated end), computed once."""
         if self._cache is None:
-            starts = np.empty((len(self.segments) + 1, 3))
-            starts[0] = self.start[:3]
-            for i, seg in enumerate(self.segments):
-                starts[i + 1] = _advance(starts[i : i + 1], seg, np.ones(1))[0]
-            object.__setattr__(self, "_cache", starts)
+            pose = (float(self.start[0]), float(self.start[1]), float(self.start[2]))
+            rows = [pose]
+            for seg in self.segments:
+                pose = _advance1(pose, seg, 1.0)
+                rows.append(pose)
+            object.__setattr__(self, "_cache", np.array(rows))
         return self._cache  # type: ignore[return-value]
 
     # -- measures ---------------------------------------------------------------------------
@@ -107,16 +108,17 @@ class LocalPath:
         """Distance travelled by the reference point, metres."""
         return float(sum(s.length for s in self.segments))
 
-    def _costs(self) -> NDArray[np.float64]:
+    def _cost_list(self) -> list[float]:
         w = self.rotation_weight
-        return np.array(
-            [s.length + (w * abs(s.turn) if s.kind in (Kind.SPIN, Kind.FREE) else 0.0)
-             for s in self.segments]
-        )
+        return [s.length + (w * abs(s.turn) if s.kind in (Kind.SPIN, Kind.FREE) else 0.0)
+                for s in self.segments]
+
+    def _costs(self) -> NDArray[np.float64]:
+        return np.array(self._cost_list())
 
     @property
     def cost(self) -> float:
-        return float(self._costs().sum()) if self.segments else 0.0
+        return float(sum(self._cost_list()))
 
     def sweep(self, rho: float) -> NDArray[np.float64]:
         """Per-segment bound on how far any point within ``rho`` of the reference point moves."""
@@ -175,15 +177,22 @@ class LocalPath:
         """The pose reached after spending cost ``c`` (clipped to the path)."""
         if c >= self.cost:
             return self.end.copy()
-        return self._at_measure(np.array([max(c, 0.0)]), self._costs())[0]
+        i, f = self._split(max(c, 0.0))
+        out = self.start.copy()
+        out[:3] = _advance1(tuple(self._starts[i]), self.segments[i], f)
+        return out
 
     # -- cutting ----------------------------------------------------------------------------
     def _split(self, c: float) -> tuple[int, float]:
-        costs = self._costs()
-        cum = np.concatenate(([0.0], np.cumsum(costs)))
-        i = int(np.clip(np.searchsorted(cum, c, side="right") - 1, 0, len(costs) - 1))
-        f = (c - cum[i]) / costs[i] if costs[i] > 0 else 1.0
-        return i, float(np.clip(f, 0.0, 1.0))
+        """Segment index and fraction within it where cost ``c`` is reached."""
+        acc = 0.0
+        costs = self._cost_list()
+        for i, ci in enumerate(costs):
+            if c < acc + ci or i == len(costs) - 1:
+                f = (c - acc) / ci if ci > 0 else 1.0
+                return i, min(max(f, 0.0), 1.0)
+            acc += ci
+        return 0, 1.0
 
     def prefix(self, c: float) -> LocalPath:
         """The first ``c`` of cost of this path, ending at the pose reached there."""
@@ -194,7 +203,7 @@ class LocalPath:
         if f > 0:
             segs.append(_scale(self.segments[i], f))
         end = self.pose_at_cost(c)
-        end[2] = float(wrap_to_pi(end[2]))
+        end[2] = _wrap1(end[2])
         return replace(self, end=end, segments=tuple(segs))
 
     def suffix(self, c: float) -> LocalPath:
@@ -204,7 +213,7 @@ class LocalPath:
             return self
         i, f = self._split(total - c)
         start = self.pose_at_cost(total - c)
-        start[2] = float(wrap_to_pi(start[2]))
+        start[2] = _wrap1(start[2])
         segs = ([_scale(self.segments[i], 1.0 - f)] if f < 1 else []) + list(self.segments[i + 1 :])
         return replace(self, start=start, segments=tuple(segs))
 
@@ -227,6 +236,22 @@ class LocalPath:
             "cost": self.cost,
             "segments": [s.to_dict() for s in self.segments],
         }
+
+
+def _wrap1(a: float) -> float:
+    return a if -math.pi <= a < math.pi else (a + math.pi) % (2 * math.pi) - math.pi
+
+
+def _advance1(p: tuple[float, ...], seg: Segment, f: float) -> tuple[float, float, float]:
+    """One pose (x, y, theta) after the fraction ``f`` of ``seg``: the scalar :func:`_advance`."""
+    d = seg.direction * seg.length * f
+    phi = seg.turn * f
+    if seg.kind is Kind.FREE:
+        course = seg.course or 0.0
+        return p[0] + d * math.cos(course), p[1] + d * math.sin(course), p[2] + phi
+    half = phi / 2
+    chord = d * (math.sin(half) / half if abs(half) > 1e-12 else 1.0)
+    return p[0] + chord * math.cos(p[2] + half), p[1] + chord * math.sin(p[2] + half), p[2] + phi
 
 
 def _scale(seg: Segment, f: float) -> Segment:
