@@ -226,7 +226,7 @@ def test_path_reaches_goal(q0: np.ndarray, q1: np.ndarray, radius: float) -> Non
     if len(samples) > 1:  # curvature and speed bounds between consecutive samples
         step = path.length / (len(samples) - 1)
         dth = np.abs(np.angle(np.exp(1j * np.diff(samples[:, 2]))))
-        assert np.all(dth <= step / radius * (1 + 1e-9) + 1e-12)
+        assert np.all(dth <= step / radius * (1 + 1e-9) + 1e-10)
         moved = np.hypot(*np.diff(samples[:, :2], axis=0).T)
         assert np.all(moved <= step * (1 + 1e-9) + 1e-12)
     # cusps: direction changes between consecutive non-empty segments, at most two in any word

@@ -24,7 +24,7 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from pathviz.steering._jit import TWO_PI, jit, local_goal, wrap_2pi
+from pathviz.steering._jit import EPS, TWO_PI, jit, local_goal, wrap_2pi, wrap_pi
 
 __all__ = ["WORDS", "dubins_solve", "dubins_batch"]
 
@@ -34,7 +34,13 @@ WORDS = ("LSL", "RSR", "LSR", "RSL", "LRL", "RLR")
 
 @jit
 def dubins_solve(x: float, y: float, phi: float) -> tuple[float, int, float, float, float]:
-    """Shortest Dubins word to the local goal: (length, word code, t, u, v), radius 1."""
+    """Shortest Dubins word to the local goal: (length, word code, t, u, v), radius 1.
+
+    A goal ahead on the start's line within EPS, heading within EPS, is reached by the straight
+    line: rounding would otherwise turn some such goals into loops.
+    """
+    if x >= 0.0 and abs(y) <= EPS and abs(wrap_pi(phi)) <= EPS:
+        return x, 0, 0.0, x, 0.0
     s = math.sin(phi)
     c = math.cos(phi)
     best = math.inf

@@ -181,8 +181,11 @@ def rs_solve(x: float, y: float, phi: float) -> State:
     """Shortest Reeds-Shepp word to the local goal: (length, code, t, u, v), radius 1.
 
     ``code = 4 * base word + 2 * reflected + time flipped``; t, u, v are the base word's signed
-    lengths before the time flip.
+    lengths before the time flip. A goal on the start's line within EPS, heading within EPS, is
+    reached by the straight line, like in the Dubins solver.
     """
+    if abs(y) <= EPS and abs(wrap_pi(phi)) <= EPS:
+        return abs(x), 0 if x >= 0.0 else 1, 0.0, abs(x), 0.0
     s = math.sin(phi)
     c = math.cos(phi)
     st = (math.inf, 0, 0.0, 0.0, 0.0)

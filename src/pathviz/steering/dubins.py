@@ -64,10 +64,11 @@ def dubins_path(q0: ArrayLike, q1: ArrayLike, radius: float) -> LocalPath:
     """
     r = check_radius(radius)
     start = as_pose(q0)
-    end = as_pose(q1)
-    end[2] = (end[2] + math.pi) % TWO_PI - math.pi
+    goal = as_pose(q1)
     x, y, phi = local_goal(start[0], start[1], math.cos(start[2]), math.sin(start[2]),
-                           start[2], end[0], end[1], end[2], 1.0 / r)
+                           start[2], goal[0], goal[1], goal[2], 1.0 / r)
+    end = goal.copy()
+    end[2] = (end[2] + math.pi) % TWO_PI - math.pi
     _, code, t, u, v = dubins_solve(x, y, phi)
     word = WORDS[code]
     segs: list[Segment] = []

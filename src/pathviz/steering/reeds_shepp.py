@@ -68,16 +68,17 @@ def reeds_shepp_path(q0: ArrayLike, q1: ArrayLike, radius: float) -> LocalPath:
     >>> p = reeds_shepp_path([0.0, 0.0, 0.0], [-3.0, 0.0, 0.0], 1.0)
     >>> p.word, p.length, p.cusps
     ('L-S-L-', 3.0, 0)
-    >>> p = reeds_shepp_path([0.0, 0.0, 0.0], [0.0, 0.0, np.pi], 1.0)
-    >>> p.word, round(p.length / np.pi, 9), p.cusps
-    ('L-R+L-', 1.0, 2)
+    >>> p = reeds_shepp_path([0.0, 0.0, 0.0], [1.0, 2.0, 3.0], 1.0)
+    >>> p.word, round(p.length, 9), p.cusps
+    ('L+S+L+R-', 3.293954012, 1)
     """
     r = check_radius(radius)
     start = as_pose(q0)
-    end = as_pose(q1)
-    end[2] = (end[2] + math.pi) % TWO_PI - math.pi
+    goal = as_pose(q1)
     x, y, phi = local_goal(start[0], start[1], math.cos(start[2]), math.sin(start[2]),
-                           start[2], end[0], end[1], end[2], 1.0 / r)
+                           start[2], goal[0], goal[1], goal[2], 1.0 / r)
+    end = goal.copy()
+    end[2] = (end[2] + math.pi) % TWO_PI - math.pi
     _, code, t, u, v = rs_solve(x, y, phi)
     base, mirrored, flipped = code >> 2, (code >> 1) & 1, code & 1
     vals = (t, u, v, -HALF_PI, -u)

@@ -1,0 +1,233 @@
+"""Dubins steering: lengths against OMPL, and the paths' geometry checked independently."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from pathviz.steering.base import Kind, LocalPath
+from pathviz.steering.dubins import dubins_distance, dubins_lower_bound, dubins_path
+
+ob = pytest.importorskip("ompl.base")
+
+RADII = (0.05, 0.4, 1.0, 3.7)
+REL = 1e-6
+ABS = 1e-7
+WORDS = {"LSL", "RSR", "LSR", "RSL", "LRL", "RLR"}
+
+
+# -- helpers ---------------------------------------------------------------------------------
+def integrate(path: LocalPath) -> np.ndarray:
+    """The pose reached by chaining the segments' motions from ``path.start`` (own formulas)."""
+    x, y, th = (float(v) for v in path.start[:3])
+    r = path.radius
+    for seg in path.segments:
+        s = seg.direction * seg.length
+        if seg.kind is Kind.STRAIGHT:
+            assert seg.turn == 0.0
+            x, y = x + s * math.cos(th), y + s * math.sin(th)
+            continue
+        side = 1.0 if seg.kind is Kind.LEFT else -1.0
+        assert seg.kind in (Kind.LEFT, Kind.RIGHT)
+        assert seg.turn == pytest.approx(side * s / r, rel=1e-12, abs=1e-15)
+        th1 = th + side * s / r
+        x += side * r * (math.sin(th1) - math.sin(th))
+        y -= side * r * (math.cos(th1) - math.cos(th))
+        th = th1
+    return np.array([x, y, th])
+
+
+def wrapped(a: float) -> float:
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+def assert_reaches(path: LocalPath, goal: np.ndarray) -> None:
+    end = integrate(path)
+    assert math.hypot(end[0] - goal[0], end[1] - goal[1]) <= 1e-9 * max(path.radius, 1.0)
+    assert abs(wrapped(end[2] - goal[2])) <= 1e-9
+
+
+def ompl_lengths(radius: float, q0: np.ndarray, q1: np.ndarray) -> np.ndarray:
+    space = ob.DubinsStateSpace(radius, False)  # the one-way length, not the symmetrised one
+    a, b = space.allocState(), space.allocState()
+    out = np.empty(len(q0))
+    for i in range(len(q0)):
+        a.setX(q0[i, 0]), a.setY(q0[i, 1]), a.setYaw(q0[i, 2])
+        b.setX(q1[i, 0]), b.setY(q1[i, 1]), b.setYaw(q1[i, 2])
+        out[i] = space.distance(a, b)
+    return out
+
+
+def pose_pairs(rng: np.random.Generator, radius: float, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """``n`` pose pairs: 7/12 uniform at scales from 0.01 r to 100 r, 5/12 degenerate.
+
+    The degenerate kinds are the same pose, the same position with another heading, goals on the
+    start's line of travel (ahead or behind), goals beside the start at distances where word
+    families meet, and goals within 1e-7 r of the start.
+    """
+    k = n // 12
+
+    def poses(m: int, spread: float) -> np.ndarray:
+        return np.column_stack([rng.uniform(-spread, spread, (m, 2)), rng.uniform(-7, 7, m)])
+
+    q0 = poses(12 * k, 5 * radius)
+    scales = np.repeat([0.01, 0.1, 0.5, 1.0, 2.0, 5.0, 100.0], k)[:, None] * [1.0, 1.0, 0.0]
+    uniform = q0[: 7 * k] + poses(7 * k, 1.0) * (scales + [0.0, 0.0, 1.0])
+    same, other, along, side, tiny = (q0[(7 + j) * k : (8 + j) * k].copy() for j in range(5))
+    other[:, 2] += rng.choice([np.pi, -np.pi, np.pi / 2, 2 * np.pi, 1e-7, 3.0], k)
+    d = rng.choice([1e-9, 1e-5, 0.3, 2.0, 40.0], k) * radius * rng.choice([-1.0, 1.0], k)
+    along[:, 0] += d * np.cos(along[:, 2])
+    along[:, 1] += d * np.sin(along[:, 2])
+    along[:, 2] += rng.choice([0.0, np.pi, -2 * np.pi, 4 * np.pi], k)
+    d = rng.choice([1.0, 2.0, 4.0, 2 * math.sqrt(5), 6.0], k) * radius * rng.choice([-1, 1], k)
+    side[:, 0] -= d * np.sin(side[:, 2])
+    side[:, 1] += d * np.cos(side[:, 2])
+    side[:, 2] += rng.choice([0.0, np.pi, np.pi / 2], k)
+    tiny += rng.normal(0.0, 1e-7 * radius, tiny.shape)
+    return q0, np.concatenate([uniform, same, other, along, side, tiny])
+
+
+# -- OMPL oracle -----------------------------------------------------------------------------
+@pytest.mark.parametrize("radius", RADII)
+def test_lengths_match_ompl(radius: float) -> None:
+    """12,000 pairs over four radii agree with OMPL to 1e-6 relative and are never longer.
+
+    The exceptions are goals within ~1e-6 r of the start: OMPL accepts arcs down to -1e-6 r and
+    returns the straight-line distance for nearly coincident poses, so there its length can be
+    shorter than any forward path. Each such pair is checked: OMPL's own path, interpolated to
+    a millionth before its end, is farther from the goal than that last millionth could drive,
+    and ours reaches the goal. Where OMPL is the longer one (rounding decides between a straight
+    line and a loop just ahead of the start), our path must be valid.
+    """
+    rng = np.random.default_rng(int(radius * 1000) + 1)
+    q0, q1 = pose_pairs(rng, radius, 3000)
+    mine = np.array([dubins_distance(q0[i], q1[i : i + 1], radius)[0] for i in range(len(q0))])
+    ref = ompl_lengths(radius, q0, q1)
+    tol = REL * ref + ABS * radius
+    euclid = np.hypot(*(q1[:, :2] - q0[:, :2]).T)
+    longer = np.flatnonzero(mine > ref + tol)
+    shorter = np.flatnonzero(mine < ref - tol)
+    for i in longer:
+        assert euclid[i] < 1e-6 * radius
+        assert ompl_misses_goal(radius, q0[i], q1[i], ref[i])
+    for i in np.concatenate([longer, shorter]):
+        assert_reaches(dubins_path(q0[i], q1[i], radius), q1[i])
+    assert np.all(euclid[shorter] < 1e-4 * radius)
+    assert shorter.size <= 0.01 * len(q0)
+    fair = mine <= ref + tol
+    conditioned = fair & (ref > 1e-3 * radius)
+    assert np.all(np.abs(mine - ref)[fair] <= tol[fair])
+    assert np.max(np.abs(mine - ref)[conditioned] / ref[conditioned]) <= REL
+
+
+def ompl_misses_goal(radius: float, p: np.ndarray, q: np.ndarray, length: float) -> bool:
+    """Whether OMPL's own path of ``length`` from ``p`` cannot end on ``q``."""
+    space = ob.DubinsStateSpace(radius, False)
+    a, b, o = space.allocState(), space.allocState(), space.allocState()
+    a.setX(p[0]), a.setY(p[1]), a.setYaw(p[2])
+    b.setX(q[0]), b.setY(q[1]), b.setYaw(q[2])
+    f = 1e-6
+    space.interpolate(a, b, 1.0 - f, o)
+    gap = math.hypot(o.getX() - q[0], o.getY() - q[1])
+    turn = abs(wrapped(o.getYaw() - q[2]))
+    return gap > f * length + 1e-9 * radius or turn > f * length / radius + 1e-9
+
+
+def test_batch_matches_single_path() -> None:
+    rng = np.random.default_rng(8)
+    q0, q1 = pose_pairs(rng, 0.8, 400)
+    for start in q0[:5]:
+        batch = dubins_distance(start, q1, 0.8)
+        single = [dubins_path(start, g, 0.8).length for g in q1[::7]]
+        np.testing.assert_allclose(batch[::7], single, rtol=1e-12, atol=1e-12)
+
+
+def test_distance_to_itself_is_zero() -> None:
+    rng = np.random.default_rng(4)
+    q = np.column_stack([rng.uniform(-50, 50, (500, 2)), rng.uniform(-20, 20, 500)])
+    for p in q[:50]:
+        assert dubins_distance(p, p[None], 0.7)[0] == 0.0
+        assert dubins_path(p, p, 0.7).segments == ()
+    for p in q:
+        shifted = p + [0.0, 0.0, 2 * np.pi]
+        assert dubins_distance(p, shifted[None], 0.7)[0] <= 1e-12
+
+
+def test_known_values() -> None:
+    r = 2.0
+    d = dubins_distance([0, 0, 0], [[5, 0, 0], [0, 0, np.pi], [0, 2 * r, np.pi]], r)
+    assert d[0] == pytest.approx(5.0)
+    assert d[1] == pytest.approx(7 * np.pi / 3 * r)  # LRL: turn around on the spot
+    assert d[2] == pytest.approx(np.pi * r)  # half a left circle
+    assert dubins_path([0, 0, 0], [0, 2 * r, np.pi], r).word == "LSL"
+    behind = dubins_distance([0, 0, 0], [[-1e-3, 0, 0]], 1.0)[0]
+    assert behind == pytest.approx(2 * np.pi, abs=0.01)  # a loop: no reversing
+
+
+def test_input_forms() -> None:
+    assert dubins_distance((1, 2, 3), [4, 5, 6], 1.0).shape == (1,)
+    assert dubins_distance([0, 0, 0], np.empty((0, 3)), 1.0).shape == (0,)
+    p = dubins_path([0, 0, 0.5], [1, 1, -9.0], 1.0)
+    assert p.end[2] == pytest.approx(wrapped(-9.0)) and -np.pi <= p.end[2] < np.pi
+    assert p.start.tolist() == [0.0, 0.0, 0.5]
+    with pytest.raises(ValueError):
+        dubins_distance([0, 0, 0], [[1, 1, 1]], float("nan"))
+    with pytest.raises(ValueError):
+        dubins_path([0, 0], [1, 1, 1], 1.0)
+
+
+def test_words_occur() -> None:
+    rng = np.random.default_rng(12)
+    goals = np.column_stack([rng.uniform(-4, 4, (3000, 2)), rng.uniform(-np.pi, np.pi, 3000)])
+    assert {dubins_path([0, 0, 0], g, 1.0).word for g in goals} == WORDS
+
+
+# -- properties ------------------------------------------------------------------------------
+coord = st.floats(-30.0, 30.0, allow_nan=False)
+heading = st.floats(-20.0, 20.0, allow_nan=False)
+pose = st.tuples(coord, coord, heading).map(np.array)
+radius_st = st.sampled_from([0.2, 1.0, 2.5, 10.0])
+near = st.tuples(st.floats(-3, 3), st.floats(-3, 3), heading).map(np.array)
+
+
+@settings(max_examples=300, deadline=None)
+@given(pose, st.one_of(pose, near), radius_st)
+def test_path_reaches_goal(q0: np.ndarray, q1: np.ndarray, radius: float) -> None:
+    path = dubins_path(q0, q1, radius)
+    assert path.word in WORDS
+    assert all(s.direction == 1 for s in path.segments) and path.cusps == 0
+    assert_reaches(path, q1)
+    samples = path.sample(0.05 * radius)
+    assert np.allclose(samples[-1, :2], q1[:2], rtol=0, atol=1e-9 * radius)
+    assert abs(wrapped(samples[-1, 2] - q1[2])) <= 1e-9
+    if len(samples) > 1:  # curvature and speed bounds between consecutive samples
+        step = path.length / (len(samples) - 1)
+        dth = np.abs(np.angle(np.exp(1j * np.diff(samples[:, 2]))))
+        assert np.all(dth <= step / radius * (1 + 1e-9) + 1e-10)
+        moved = np.hypot(*np.diff(samples[:, :2], axis=0).T)
+        assert np.all(moved <= step * (1 + 1e-9) + 1e-12)
+    assert path.length == pytest.approx(dubins_distance(q0, q1[None], radius)[0], rel=1e-12)
+
+
+@settings(max_examples=300, deadline=None)
+@given(pose, st.one_of(pose, near), radius_st)
+def test_bounds(q0: np.ndarray, q1: np.ndarray, radius: float) -> None:
+    d = dubins_distance(q0, q1[None], radius)[0]
+    euclid = math.hypot(q1[0] - q0[0], q1[1] - q0[1])
+    assert d >= euclid * (1 - 1e-12) - 1e-12
+    assert d >= dubins_lower_bound(q0, q1[None], radius)[0] * (1 - 1e-12) - 1e-12
+    assert dubins_lower_bound(q0, q1[None], radius)[0] >= euclid * (1 - 1e-12)
+    assert d <= euclid + (4 * np.pi + 2) * radius  # an LSL word always exists
+
+
+@settings(max_examples=200, deadline=None)
+@given(pose, st.one_of(pose, near), radius_st, st.sampled_from([0.01, 0.5, 3.0, 1000.0]))
+def test_scaling(q0: np.ndarray, q1: np.ndarray, radius: float, s: float) -> None:
+    scale = np.array([s, s, 1.0])
+    d = dubins_distance(q0, q1[None], radius)[0]
+    ds = dubins_distance(q0 * scale, (q1 * scale)[None], radius * s)[0]
+    assert ds == pytest.approx(s * d, rel=1e-9, abs=1e-12 * s)
