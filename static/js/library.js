@@ -1,0 +1,111 @@
+// Scenes from elsewhere and to elsewhere: bundled examples, saving to the server for a share link
+// (and opening one), and the scenario JSON file to download and upload.
+
+import { api } from "./api.js";
+import { paramsFor } from "./planner_form.js";
+import { clone, normalizeScenario, scenarioProblems } from "./scene.js";
+import { download, readJsonFile, safeFilename, scenarioFile } from "./storage.js";
+
+export class Library {
+  constructor(app, planners) {
+    this.app = app;
+    this.planners = planners;
+    this.examples = [];
+  }
+
+  async loadExamples(select, summary) {
+    this.select = select;
+    try {
+      this.examples = await api.examples();
+    } catch (e) {
+      this.app.message(`examples unavailable: ${e.message}`, "error");
+      return;
+    }
+    select.replaceChildren(...this.examples.map((ex) => {
+      const o = document.createElement("option");
+      o.value = ex.name;
+      o.textContent = `${ex.name}${ex.solvable === false ? " (unsolvable)" : ""}`;
+      o.title = ex.description ?? "";
+      return o;
+    }));
+    const show = () => {
+      const ex = this.examples.find((x) => x.name === select.value);
+      summary.textContent = ex ? `${ex.description ?? ""} Robot: ${ex.model}.` : "";
+    };
+    select.addEventListener("change", show);
+    this.showSummary = show;
+    show();
+  }
+
+  async openExample(name) {
+    if (!name) return;
+    try {
+      const sc = await api.example(name);
+      this.app.loadScenario(sc);
+      if (this.select) { this.select.value = name; this.showSummary?.(); }
+      this.app.message(`example ${name} opened`);
+    } catch (e) {
+      this.app.message(`could not open ${name}: ${e.message}`, "error");
+    }
+  }
+
+  /** Apply saved planner settings ({planner, params, seed}) if the planner exists here. */
+  applySettings(s) {
+    if (!s) return;
+    const planner = this.planners.find((p) => p.name === s.planner);
+    if (!planner) return;
+    const seed = Number.isInteger(s.seed) ? s.seed : this.app.state.settings.seed;
+    this.app.setSettings({ planner: planner.name, params: paramsFor(planner, s.params ?? {}), seed });
+  }
+
+  /** Save scene and settings on the server; resolves to the absolute share URL. */
+  async share() {
+    const st = this.app.state;
+    const planner = this.planners.find((p) => p.name === st.settings.planner) ?? this.planners[0];
+    try {
+      const res = await api.save({
+        scenario: clone(st.scenario), planner: planner.name,
+        params: paramsFor(planner, st.settings.params), seed: st.settings.seed,
+      });
+      const url = new URL(res.url, window.location.href).href;
+      this.app.store.set({ share: { id: res.id, url }, scenarioId: res.id });
+      return url;
+    } catch (e) {
+      this.app.message(`saving refused: ${e.message}`, "error");
+      return null;
+    }
+  }
+
+  async openShared(id) {
+    try {
+      const body = await api.load(id);
+      this.app.loadScenario(body.scenario);
+      this.applySettings(body);
+      this.app.store.set({ scenarioId: id });
+      this.app.message(`shared scene ${id} opened`);
+      return true;
+    } catch (e) {
+      this.app.message(`could not open the shared scene ${id}: ${e.message}`, "error");
+      return false;
+    }
+  }
+
+  download() {
+    const st = this.app.state;
+    download(safeFilename(st.scenario.name), scenarioFile(st.scenario, st.settings));
+  }
+
+  async upload(file) {
+    try {
+      const data = await readJsonFile(file);
+      const problems = scenarioProblems(data);
+      if (problems.length) throw new Error(problems.join("; "));
+      const { pathviz, ...scenario } = data;
+      this.app.loadScenario(normalizeScenario(scenario));
+      this.applySettings(pathviz);
+      this.app.message(`${file.name} opened`);
+    } catch (e) {
+      this.app.message(`could not open ${file.name}: ${e.message}`, "error");
+    }
+  }
+}

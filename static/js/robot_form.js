@@ -1,0 +1,215 @@
+// The robot form, built from GET /api/models: model, footprint (disc or box), turning radius and
+// trailer within each model's ranges, and the numbers of the bounds, start and goal.
+
+import { boxFootprint, describeFootprint, discFootprint } from "./geometry.js";
+import { numberField, selectField } from "./fields.js";
+
+const DEG = 180 / Math.PI;
+const CARS = new Set(["dubins", "reeds_shepp", "trailer"]);
+
+/**
+ * One entry of GET /api/models ({name, description, pose_dim, fields, available}) in the shape the
+ * form uses: the turning radius and trailer ranges come from `fields` (dotted for trailer.*).
+ */
+export function modelInfo(m) {
+  const fields = Object.fromEntries((m.fields ?? []).map((f) => [f.name, f]));
+  const range = (f, dflt) => (f ? { min: f.min ?? dflt.min, max: f.max ?? dflt.max, exclusiveMin: f.exclusive_min ? f.min : undefined, default: dflt.default } : null);
+  const needsRadius = Boolean(fields.turning_radius) || (!m.fields && CARS.has(m.name));
+  return {
+    name: m.name,
+    label: m.label ?? m.name.replace(/_/g, " "),
+    summary: m.summary ?? m.description ?? "",
+    available: m.available !== false,
+    dim: m.pose_dim ?? (m.name === "trailer" ? 4 : 3),
+    turning: needsRadius ? range(fields.turning_radius ?? {}, { min: 0.1, max: 1000, default: 4 }) : null,
+    trailer: Object.keys(fields).some((k) => k.startsWith("trailer.")) || m.name === "trailer"
+      ? {
+        hitch_offset: range(fields["trailer.hitch_offset"], { min: 0, max: 100 }),
+        hitch_length: range(fields["trailer.hitch_length"], { min: 0.1, max: 100 }),
+        max_hitch_angle: range(fields["trailer.max_hitch_angle"], { min: 0.01, max: 1.5 }),
+      }
+      : null,
+  };
+}
+
+const DEFAULT_TRAILER = {
+  hitch_offset: 1.0, hitch_length: 3.0, max_hitch_angle: 1.05,
+  footprint: [[-1.0, -0.9], [2.0, -0.9], [2.0, 0.9], [-1.0, 0.9]],
+};
+
+export class RobotForm {
+  /** handlers: {robot(robot), pose(which, pose), bounds(bounds)} */
+  constructor(el, models, handlers) {
+    this.el = el;
+    this.models = models;
+    this.h = handlers;
+    this.key = null;
+    this.fields = {};
+  }
+
+  render(sc) {
+    const shape = describeFootprint(sc.robot.footprint);
+    const key = `${sc.robot.model}|${shape.shape}|${Boolean(sc.robot.trailer)}`;
+    if (key !== this.key) this.build(sc, shape, key);
+    else this.update(sc, shape);
+  }
+
+  build(sc, shape, key) {
+    this.key = key;
+    this.el.replaceChildren();
+    this.fields = {};
+    const robot = sc.robot;
+    const info = this.models.find((m) => m.name === robot.model) ?? modelInfo({ name: robot.model });
+    const add = (name, field) => { this.fields[name] = field; this.el.appendChild(field.el); };
+
+    const options = this.models.map((m) => ({
+      value: m.name, label: m.available ? m.label : `${m.label} (not available)`,
+      disabled: !m.available, title: m.summary,
+    }));
+    if (!this.models.some((m) => m.name === robot.model)) options.push({ value: robot.model, label: robot.model });
+    add("model", selectField("model", "Robot model", options, robot.model, (v) => this.h.robot(this.withModel(sc, v))));
+    const summary = document.createElement("p");
+    summary.className = "summary";
+    summary.textContent = info.summary;
+    this.el.appendChild(summary);
+
+    const shapes = [{ value: "disc", label: "disc" }, { value: "box", label: "rectangle" }];
+    if (shape.shape === "custom") shapes.push({ value: "custom", label: "custom outline" });
+    add("shape", selectField("shape", "Footprint", shapes, shape.shape, (v) => this.h.robot(this.withShape(sc.robot, v))));
+    const fp = (patch) => this.h.robot({ ...this.current().robot, footprint: footprintFrom({ ...describeFootprint(this.current().robot.footprint), ...patch }) });
+    if (shape.shape === "disc") {
+      add("radius", numberField({ name: "radius", type: "float", min: 0.05, max: 50, unit: "m", description: "Radius of the disc robot" }, shape.radius, (v) => fp({ radius: v })));
+    } else if (shape.shape === "box") {
+      add("length", numberField({ name: "length", type: "float", min: 0.1, max: 100, unit: "m", description: "Length of the robot" }, shape.length, (v) => fp({ length: v })));
+      add("width", numberField({ name: "width", type: "float", min: 0.1, max: 100, unit: "m", description: "Width of the robot" }, shape.width, (v) => fp({ width: v })));
+      add("rear", numberField({ name: "rear", label: "Rear overhang", type: "float", min: 0, max: 100, unit: "m", description: "Distance from the back of the robot to its reference point (the rear axle for cars)" }, shape.rear, (v) => fp({ rear: v })));
+    }
+    if (info.turning) {
+      const t = info.turning;
+      add("turning_radius", numberField({ name: "turning_radius", type: "float", min: t.min, max: t.max, exclusiveMin: t.exclusiveMin, unit: "m", description: "Minimum turning radius of the rear-axle centre" },
+        robot.turning_radius ?? t.default, (v) => this.h.robot({ ...this.current().robot, turning_radius: v })));
+    }
+    if (robot.model === "trailer" && robot.trailer) this.buildTrailer(add, info.trailer ?? {});
+    this.buildPoses(sc, add);
+    this.update(sc, shape);
+  }
+
+  buildTrailer(add, ranges) {
+    const lim = (name, dflt) => ({ min: ranges[name]?.min ?? dflt[0], max: ranges[name]?.max ?? dflt[1], exclusiveMin: ranges[name]?.exclusiveMin });
+    const set = (patch) => {
+      const r = this.current().robot;
+      this.h.robot({ ...r, trailer: { ...r.trailer, ...patch } });
+    };
+    const tshape = () => describeFootprint(this.current().robot.trailer.footprint);
+    add("hitch_offset", numberField({ name: "hitch_offset", type: "float", ...lim("hitch_offset", [0, 100]), unit: "m", description: "Hitch point behind the car's rear axle" }, 0, (v) => set({ hitch_offset: v })));
+    add("hitch_length", numberField({ name: "hitch_length", type: "float", ...lim("hitch_length", [0.1, 100]), unit: "m", description: "Hitch point to trailer axle" }, 0, (v) => set({ hitch_length: v })));
+    add("max_hitch_angle", numberField({ name: "max_hitch_angle", type: "float", min: 1 / DEG, max: Math.min(89 / DEG, ranges.max_hitch_angle?.max ?? 1.5), unit: "°", scale: DEG, description: "Jack-knife limit of the hitch angle" }, 0, (v) => set({ max_hitch_angle: v })));
+    add("trailer_length", numberField({ name: "trailer_length", label: "Trailer length", type: "float", min: 0.1, max: 100, unit: "m" }, 0, (v) => {
+      const s = tshape();
+      set({ footprint: boxFootprint(v, s.width ?? 1.8, s.rear ?? 1) });
+    }));
+    add("trailer_width", numberField({ name: "trailer_width", label: "Trailer width", type: "float", min: 0.1, max: 100, unit: "m" }, 0, (v) => {
+      const s = tshape();
+      set({ footprint: boxFootprint(s.length ?? 3, v, s.rear ?? 1) });
+    }));
+  }
+
+  buildPoses(sc, add) {
+    const group = (title) => {
+      const h = document.createElement("h3");
+      h.textContent = title;
+      this.el.appendChild(h);
+    };
+    const dim = sc.start.length;
+    for (const which of ["start", "goal"]) {
+      group(which === "start" ? "Start pose" : "Goal pose");
+      const row = document.createElement("div");
+      row.className = "row";
+      this.el.appendChild(row);
+      const setK = (k, v) => {
+        const p = this.current()[which].slice();
+        p[k] = v;
+        this.h.pose(which, p);
+      };
+      const mk = (name, k, spec) => {
+        const f = numberField({ name: `${which}_${name}`, type: "float", ...spec }, 0, (v) => setK(k, v));
+        this.fields[`${which}_${name}`] = f;
+        row.appendChild(f.el);
+      };
+      mk("x", 0, { label: "x", unit: "m" });
+      mk("y", 1, { label: "y", unit: "m" });
+      mk("theta", 2, { label: "heading", unit: "°", scale: DEG });
+      if (dim > 3) {
+        const lim = sc.robot.trailer?.max_hitch_angle ?? 1.5;
+        mk("hitch", 3, { label: "hitch", unit: "°", scale: DEG, min: -lim, max: lim, description: "Hitch angle: car heading minus trailer heading" });
+      }
+    }
+    group("Bounds");
+    const row = document.createElement("div");
+    row.className = "row";
+    this.el.appendChild(row);
+    ["xmin", "ymin", "xmax", "ymax"].forEach((name, k) => {
+      const f = numberField({ name, type: "float", unit: "m", min: -1000, max: 1000 }, 0, (v) => {
+        const b = this.current().bounds.slice();
+        b[k] = v;
+        if (b[2] > b[0] && b[3] > b[1]) this.h.bounds(b);
+      });
+      this.fields[name] = f;
+      row.appendChild(f.el);
+    });
+  }
+
+  update(sc, shape) {
+    this.sc = sc;
+    const f = this.fields;
+    const r = sc.robot;
+    f.model?.set(r.model);
+    f.shape?.set(shape.shape);
+    f.radius?.set(shape.radius);
+    f.length?.set(shape.length);
+    f.width?.set(shape.width);
+    f.rear?.set(shape.rear);
+    f.turning_radius?.set(r.turning_radius);
+    if (r.trailer) {
+      const ts = describeFootprint(r.trailer.footprint);
+      f.hitch_offset?.set(r.trailer.hitch_offset);
+      f.hitch_length?.set(r.trailer.hitch_length);
+      f.max_hitch_angle?.set(r.trailer.max_hitch_angle);
+      f.trailer_length?.set(ts.length);
+      f.trailer_width?.set(ts.width);
+    }
+    for (const which of ["start", "goal"]) {
+      ["x", "y", "theta", "hitch"].forEach((n, k) => f[`${which}_${n}`]?.set(sc[which][k]));
+    }
+    ["xmin", "ymin", "xmax", "ymax"].forEach((n, k) => f[n]?.set(sc.bounds[k]));
+  }
+
+  current() {
+    return this.h.scenario();
+  }
+
+  withModel(sc, model) {
+    const info = this.models.find((m) => m.name === model);
+    const robot = { ...sc.robot, model };
+    if (info?.turning && robot.turning_radius == null) robot.turning_radius = info.turning.default ?? 4;
+    if (!info?.turning) delete robot.turning_radius;
+    if (model === "trailer") robot.trailer ??= { ...DEFAULT_TRAILER };
+    else delete robot.trailer;
+    if (CARS.has(model) && describeFootprint(robot.footprint).shape === "disc") {
+      robot.footprint = boxFootprint(4, 1.8, 0.8);
+    }
+    return robot;
+  }
+
+  withShape(robot, shape) {
+    const r = Math.max(0.1, ...robot.footprint.map(([x, y]) => Math.hypot(x, y)));
+    if (shape === "disc") return { ...robot, footprint: discFootprint(Math.min(r, 1)) };
+    if (shape === "box") return { ...robot, footprint: boxFootprint(4, 1.8, 0.8) };
+    return robot;
+  }
+}
+
+function footprintFrom(s) {
+  if (s.shape === "disc") return discFootprint(s.radius);
+  return boxFootprint(s.length, s.width, Math.min(s.rear, s.length));
+}

@@ -1,0 +1,159 @@
+// One planner run on the client: the log of every event received, and the drawing state reached by
+// applying the first `cursor` of them. Seeking back rebuilds that state from the start, so a run
+// can be replayed to any index, forwards and back, without asking the server again.
+
+import { describe } from "./describe.js";
+import { sampleCount } from "./localpath.js";
+
+const RECENT_SAMPLES = 24;
+const FLASHES = 16;
+
+export class Run {
+  /** `meta`: {run, planner, seed, params, scenario, resolution, rho}. */
+  constructor(meta) {
+    this.meta = meta;
+    this.events = [];
+    this.times = [];
+    this.t0 = performance.now();
+    this.result = null;
+    this.revision = 0;
+    this.reset();
+  }
+
+  /** Append received events to the log (they are applied later, at the pace of playback). */
+  receive(events) {
+    const t = performance.now() - this.t0;
+    for (const ev of events) {
+      this.events.push(ev);
+      this.times.push(t);
+    }
+  }
+
+  get received() { return this.events.length; }
+  get pending() { return this.events.length - this.cursor; }
+  get atEnd() { return this.cursor >= this.events.length; }
+
+  /** Forget the drawing state: nothing applied. The edge layer starts again (`revision`). */
+  reset() {
+    this.cursor = 0;
+    this.revision++;
+    this.poses = [new Map(), new Map(), new Map()];
+    this.items = [];
+    this.counts = { iterations: 0, nodes: 0, edges: 0, samples: 0, rejected: 0, checks: 0 };
+    this.recentSamples = [];
+    this.flashes = [];
+    this.expand = null;
+    this.connected = null;
+    this.solution = null;
+    this.finished = null;
+    this.lastPath = null;
+    this.lastEvent = null;
+    this.iteration = null;
+    this.status = "";
+  }
+
+  /** Apply the next event; `now` (ms) stamps flashes. Returns the event, or null at the end. */
+  step(now = performance.now()) {
+    if (this.cursor >= this.events.length) return null;
+    const ev = this.events[this.cursor++];
+    this.apply(ev, now);
+    return ev;
+  }
+
+  /** Apply events until `cursor === k` (rebuilding from the start when k is behind). */
+  seek(k, now = performance.now()) {
+    k = Math.max(0, Math.min(this.events.length, Math.round(k)));
+    if (k < this.cursor) this.reset();
+    while (this.cursor < k) this.apply(this.events[this.cursor++], now - (k - this.cursor) * 40);
+    this.status = this.lastEvent ? describe(this.lastEvent, { iteration: this.iteration }) : "";
+  }
+
+  /** Seconds since the run started at the current cursor (from when the events arrived). */
+  get elapsed() {
+    if (this.finished && this.cursor === this.events.length) return this.finished.stats.elapsed_s;
+    return this.cursor ? this.times[this.cursor - 1] / 1000 : 0;
+  }
+
+  apply(ev, now) {
+    const c = this.counts;
+    switch (ev.type) {
+      case "sample":
+        c.samples++;
+        c.iterations = Math.max(c.iterations, ev.iteration);
+        if (ev.free !== null && ev.free !== undefined) c.checks++;
+        this.iteration = ev.iteration;
+        this.recentSamples.push(ev);
+        if (this.recentSamples.length > RECENT_SAMPLES) this.recentSamples.shift();
+        break;
+      case "node":
+        c.nodes++;
+        this.poses[ev.tree]?.set(ev.id, ev.pose);
+        if (ev.path) {
+          c.edges++;
+          c.checks += this.checksOf(ev.path);
+          this.items.push({ kind: "edge", tree: ev.tree, path: ev.path });
+          this.lastPath = ev.path;
+        }
+        this.items.push({ kind: "node", tree: ev.tree, pose: ev.pose });
+        break;
+      case "edge":
+        c.edges++;
+        c.checks += this.checksOf(ev.path);
+        this.items.push({ kind: "edge", tree: ev.tree, path: ev.path });
+        this.lastPath = ev.path;
+        break;
+      case "rejected":
+        c.rejected++;
+        c.checks += this.checksOf(ev.path);
+        this.lastPath = ev.path;
+        this.flashes.push({ ev, t: now });
+        if (this.flashes.length > FLASHES) this.flashes.shift();
+        break;
+      case "expand":
+        this.expand = ev;
+        break;
+      case "connected":
+        c.edges++;
+        this.connected = ev;
+        this.lastPath = ev.path;
+        break;
+      case "solution":
+        this.solution = ev;
+        break;
+      case "finished":
+        this.finished = ev;
+        break;
+      default:
+        break;
+    }
+    this.lastEvent = ev;
+    this.status = describe(ev, { iteration: this.iteration });
+  }
+
+  /** An estimate of the poses checked along a path (the server reports the exact total at the end). */
+  checksOf(path) {
+    return sampleCount(path, this.meta.resolution || 0.1, this.meta.rho || 0);
+  }
+
+  /** The statistics to show at the cursor: exact figures once the whole run is applied. */
+  stats() {
+    const c = this.counts;
+    const done = this.finished && this.cursor === this.events.length;
+    const s = done ? this.finished.stats : null;
+    return {
+      iterations: s ? s.iterations : c.iterations,
+      nodes: s ? s.nodes : c.nodes,
+      edges: s ? s.edges : c.edges,
+      collision_checks: s ? s.collision_checks : c.checks,
+      checks_estimated: !s,
+      rejected: c.rejected,
+      elapsed_s: this.elapsed,
+      path_length: this.solution ? this.solution.length : null,
+    };
+  }
+
+  /** The pose of node `id` of `tree`, if it has been applied. */
+  pose(tree, id) {
+    return this.poses[tree]?.get(id) ?? null;
+  }
+}
