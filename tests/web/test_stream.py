@@ -1,0 +1,354 @@
+"""WebSocket /ws/plan: a run streamed, every control message, errors, limits and disconnects."""
+
+from __future__ import annotations
+
+import threading
+import time
+
+import pytest
+from fastapi.testclient import TestClient
+
+from pathviz.run import plan
+from pathviz.scenario import parse_scenario
+
+pytestmark = pytest.mark.timeout(60)
+
+FAST = {"max_nodes": 300, "time_limit": 5.0}
+LONG = {"max_nodes": 50_000, "time_limit": 30.0, "goal_bias": 0.0}
+
+
+def run_threads() -> list[threading.Thread]:
+    return [t for t in threading.enumerate() if t.name.startswith("pathviz-run")]
+
+
+def test_a_run_streams_started_events_result_done(client, open_scene, talk, helpers):
+    with client.websocket_connect("/ws/plan") as ws:
+        t = talk(ws)
+        t.send(type="plan", scenario=open_scene, planner="rrt", params=FAST, seed=5)
+        started = t.recv()
+        assert started["type"] == "started" and started["run"] == 1
+        assert started["planner"] == "rrt" and started["seed"] == 5
+        assert started["params"]["max_nodes"] == 300 and started["params"]["range"] == 4.0
+        assert t.recv() == {"type": "state", "run": 1, "state": "running", "delivered": 0}
+        got = t.run_to_end()
+    frames = [m for m in got if m["type"] == "events"]
+    assert [f["seq"] for f in frames] == list(range(len(frames)))
+    events = helpers.events_of(got)
+    assert events[-1]["type"] == "finished" and frames[-1]["events"][-1] == events[-1]
+    assert [m["type"] for m in got[-2:]] == ["result", "state"]
+    result = got[-2]
+    assert result["status"] == "solved" == events[-1]["status"]
+    assert result["stats"] == events[-1]["stats"]
+    solution = next(e for e in events if e["type"] == "solution")
+    assert result["solution"] == {k: v for k, v in solution.items() if k != "type"}
+    assert got[-1] == {"type": "state", "run": 1, "state": "done", "delivered": len(events)}
+
+
+def test_same_seed_same_events_as_the_core(client, maze_scene, talk, helpers):
+    runs = []
+    for _ in range(2):
+        with client.websocket_connect("/ws/plan") as ws:
+            t = talk(ws)
+            t.send(type="plan", scenario=maze_scene, planner="rrt-connect", params=FAST, seed=9)
+            runs.append(helpers.strip_times(helpers.events_of(t.run_to_end())))
+    assert runs[0] == runs[1] and len(runs[0]) > 50
+    core = [e.to_dict() for e in plan(parse_scenario(maze_scene), "rrt-connect", FAST, 9)]
+    assert runs[0] == helpers.strip_times(core)
+
+
+def test_frames_hold_at_most_the_configured_events(make_app, walled_scene, talk, helpers):
+    with TestClient(make_app(max_events_per_frame=40)) as c:
+        with c.websocket_connect("/ws/plan") as ws:
+            t = talk(ws)
+            t.send(type="plan", scenario=walled_scene, planner="rrt",
+                   params={"max_nodes": 400, "goal_bias": 0.0})
+            got = t.run_to_end()
+    sizes = [len(m["events"]) for m in got if m["type"] == "events"]
+    assert max(sizes) == 40 and sum(sizes) == len(helpers.events_of(got)) > 400
+
+
+def test_frames_are_spaced_by_the_frame_interval(make_app, walled_scene, talk):
+    with TestClient(make_app(frame_interval_s=0.05, max_events_per_frame=10)) as c:
+        with c.websocket_connect("/ws/plan") as ws:
+            t = talk(ws)
+            t.send(type="plan", scenario=walled_scene, planner="rrt", params=LONG)
+            t.until_type("state")
+            t0 = time.perf_counter()
+            t.until(lambda m: m["type"] == "events" and m["seq"] == 10)
+            elapsed = time.perf_counter() - t0
+            t.send(type="cancel")
+            t.run_to_end()
+    assert elapsed >= 10 * 0.05 * 0.9
+
+
+def test_start_paused_then_step_delivers_exactly_n(client, maze_scene, talk, helpers):
+    core = [e.to_dict() for e in plan(parse_scenario(maze_scene), "rrt", FAST, 2)]
+    with client.websocket_connect("/ws/plan") as ws:
+        t = talk(ws)
+        t.send(type="plan", scenario=maze_scene, planner="rrt", params=FAST, seed=2, paused=True)
+        t.recv()
+        assert t.recv()["state"] == "paused"
+        time.sleep(0.2)
+        t.quiet()  # nothing is sent while paused
+        t.send(type="step", count=5)
+        got = t.until_type("state")
+        assert helpers.events_of(got) == core[:5]
+        assert len([m for m in got if m["type"] == "events"]) == 1
+        assert got[-1] == {"type": "state", "run": 1, "state": "paused", "delivered": 5}
+        t.quiet()
+        t.send(type="step")  # count defaults to 1
+        got = t.until_type("state")
+        assert helpers.events_of(got) == core[5:6]
+        t.send(type="step", count=300)
+        got = t.until_type("state")
+        assert helpers.events_of(got) == core[6:306] and got[-1]["delivered"] == 306
+        t.quiet()
+        t.send(type="resume")
+        rest = t.run_to_end()
+        assert rest[0] == {"type": "state", "run": 1, "state": "running", "delivered": 306}
+        assert helpers.strip_times(helpers.events_of(rest)) == helpers.strip_times(core[306:])
+
+
+def test_step_past_the_end_finishes_the_run(client, open_scene, talk, helpers):
+    with client.websocket_connect("/ws/plan") as ws:
+        t = talk(ws)
+        t.send(type="plan", scenario=open_scene, planner="rrt", params=FAST, seed=5, paused=True)
+        t.until_type("state")
+        t.send(type="step", count=1_000_000)
+        got = t.run_to_end()
+        assert got[-2]["type"] == "result" and helpers.events_of(got)[-1]["type"] == "finished"
+        t.send(type="pause")  # controls on a finished run just report it
+        done = {"type": "state", "run": 1, "state": "done", "delivered": got[-1]["delivered"]}
+        assert t.recv() == done
+
+
+def test_pause_stops_events_and_resume_continues(client, walled_scene, talk, helpers):
+    with client.websocket_connect("/ws/plan") as ws:
+        t = talk(ws)
+        t.send(type="plan", scenario=walled_scene, planner="rrt", params=LONG, speed=400)
+        t.until_type("state")
+        t.until_type("events")
+        t.send(type="pause")
+        before = t.until_type("state")
+        assert before[-1]["state"] == "paused"
+        n = len(helpers.events_of(t.seen))
+        assert before[-1]["delivered"] == n
+        time.sleep(0.3)
+        t.quiet()
+        t.send(type="resume")
+        assert t.recv()["state"] == "running"
+        t.until(lambda m: m["type"] == "events")
+        assert len(helpers.events_of(t.seen)) > n
+        t.send(type="cancel")
+        t.run_to_end()
+
+
+def test_speed_paces_events_and_null_is_full_speed(client, walled_scene, talk, helpers):
+    with client.websocket_connect("/ws/plan") as ws:
+        t = talk(ws)
+        t.send(type="plan", scenario=walled_scene, planner="rrt", params=LONG, speed=100)
+        t.until_type("state")
+        t0 = time.perf_counter()
+        t.until(lambda m: len(helpers.events_of(t.seen)) >= 40)
+        slow = time.perf_counter() - t0
+        assert 0.3 <= slow < 2.0  # 40 events at 100 per second
+        t.send(type="speed", events_per_second=None)
+        assert t.until_type("state")[-1]["state"] == "running"
+        t0 = time.perf_counter()
+        n0 = len(helpers.events_of(t.seen))
+        t.until(lambda m: len(helpers.events_of(t.seen)) >= n0 + 2000)
+        assert time.perf_counter() - t0 < 3.0
+        t.send(type="speed", events_per_second=20)
+        t.until_type("state")
+        n1 = len(helpers.events_of(t.seen))
+        t0 = time.perf_counter()
+        t.until(lambda m: len(helpers.events_of(t.seen)) >= n1 + 10)
+        assert time.perf_counter() - t0 >= 0.3
+        t.send(type="cancel")
+        t.run_to_end()
+
+
+def test_cancel_ends_the_run_as_stopped(client, walled_scene, talk, helpers):
+    with client.websocket_connect("/ws/plan") as ws:
+        t = talk(ws)
+        t.send(type="plan", scenario=walled_scene, planner="rrt", params=LONG)
+        t.until_type("events")
+        t.send(type="cancel")
+        got = t.run_to_end()
+        last = helpers.events_of(got)[-1]
+        assert last["type"] == "finished" and last["status"] == "stopped"
+        assert got[-2]["type"] == "result" and got[-2]["status"] == "stopped"
+        assert got[-2]["solution"] is None
+        t.quiet()
+    assert helpers.wait_for(lambda: not run_threads(), 1.0)
+
+
+def test_a_new_plan_cancels_the_old_run(client, walled_scene, open_scene, talk, helpers):
+    with client.websocket_connect("/ws/plan") as ws:
+        t = talk(ws)
+        t.send(type="plan", scenario=walled_scene, planner="rrt", params=LONG)
+        t.until_type("events")
+        t.send(type="plan", scenario=open_scene, planner="rrt-connect", params=FAST, seed=1)
+        old = t.until_type("started")
+        result = next(m for m in old if m["type"] == "result")
+        assert result["run"] == 1 and result["status"] == "stopped"
+        assert old[-1]["run"] == 2
+        new = t.run_to_end()
+        assert all(m.get("run") == 2 for m in new)
+        assert new[-2]["status"] == "solved"
+
+
+@pytest.mark.parametrize("raw, code, loc", [
+    ("{not json", 400, []),
+    ("[1, 2]", 400, []),
+    ('{"kind": "plan"}', 400, ["type"]),
+    ('{"type": "teleport"}', 400, ["type"]),
+    ('{"type": "step", "count": 0}', 422, ["count"]),
+    ('{"type": "step", "count": "2"}', 422, ["count"]),
+    ('{"type": "speed", "events_per_second": -5}', 422, ["events_per_second"]),
+    ('{"type": "pause", "now": true}', 422, ["now"]),
+    ('{"type": "plan"}', 422, ["scenario"]),
+    ('{"type": "pause"}', 400, ["type"]),
+])
+def test_bad_messages_get_errors_and_the_socket_stays_usable(client, talk, raw, code, loc):
+    with client.websocket_connect("/ws/plan") as ws:
+        t = talk(ws)
+        ws.send_text(raw)
+        err = t.recv()
+        assert err["type"] == "error" and err["code"] == code and err["loc"] == loc
+        assert err["message"]
+        t.quiet()
+
+
+@pytest.mark.parametrize("change, code, loc", [
+    ({"planner": "teleport"}, 422, ["planner"]),
+    ({"params": {"bogus": 1}}, 422, ["params", "bogus"]),
+    ({"params": {"max_nodes": 10**6}}, 422, ["params", "max_nodes"]),
+    ({"seed": -3}, 422, ["seed"]),
+    ({"speed": 0}, 422, ["speed"]),
+    ({"paused": "yes"}, 422, ["paused"]),
+])
+def test_bad_plans_name_the_field(client, open_scene, talk, change, code, loc):
+    with client.websocket_connect("/ws/plan") as ws:
+        t = talk(ws)
+        t.send(**{"type": "plan", "scenario": open_scene, **change})
+        err = t.recv()
+        assert (err["type"], err["code"], err["loc"]) == ("error", code, loc), err
+        t.send(type="plan", scenario=open_scene, params=FAST)
+        assert t.recv()["type"] == "started"
+        t.run_to_end()
+
+
+@pytest.mark.parametrize("edit, code, loc", [
+    (lambda s: s.update(bounds=[5, 5, 1, 1]), 422, ["scenario", "bounds"]),
+    (lambda s: s["robot"].pop("footprint"), 422, ["scenario", "robot", "footprint"]),
+    (lambda s: s.update(start=[22, 5, 0]), 422, ["scenario", "start"]),
+    (lambda s: s.update(obstacles=[[[1, 1], [1.5, 1], [1, 1.5]]] * 501), 413,
+     ["scenario", "obstacles"]),
+])
+def test_bad_scenarios_name_the_field(client, open_scene, talk, edit, code, loc):
+    edit(open_scene)
+    with client.websocket_connect("/ws/plan") as ws:
+        t = talk(ws)
+        t.send(type="plan", scenario=open_scene, params=FAST)
+        err = t.recv()
+        assert err["type"] == "error" and err["code"] == code and err["loc"][: len(loc)] == loc
+        assert err["errors"] and err["errors"][0]["loc"] == err["loc"]
+        t.quiet()
+
+
+def test_oversized_messages_are_413(make_app, open_scene, talk):
+    with TestClient(make_app(max_body_bytes=2000)) as c, c.websocket_connect("/ws/plan") as ws:
+        t = talk(ws)
+        t.send(type="plan", scenario={**open_scene, "description": "x" * 3000})
+        err = t.recv()
+        assert err["type"] == "error" and err["code"] == 413
+        t.quiet()
+
+
+def test_too_many_runs_get_429(make_app, walled_scene, talk):
+    app = make_app(max_runs_per_client=1)
+    with TestClient(app) as c:
+        with c.websocket_connect("/ws/plan") as a, c.websocket_connect("/ws/plan") as b:
+            ta, tb = talk(a), talk(b)
+            ta.send(type="plan", scenario=walled_scene, planner="rrt", params=LONG)
+            ta.until_type("events")
+            tb.send(type="plan", scenario=walled_scene, planner="rrt", params=LONG)
+            err = tb.recv()
+            assert err["type"] == "error" and err["code"] == 429 and "at most 1" in err["message"]
+            ta.send(type="cancel")
+            ta.run_to_end()
+            assert app.state.limiter.active == 0 or time.sleep(0.3) or app.state.limiter.active == 0
+            tb.send(type="plan", scenario=walled_scene, planner="rrt", params=FAST)
+            assert tb.recv()["type"] == "started"
+            tb.run_to_end()
+
+
+def test_server_wide_run_limit(make_app, walled_scene, talk):
+    app = make_app(max_runs=2, max_runs_per_client=10)
+    with TestClient(app) as c:
+        socks = [c.websocket_connect("/ws/plan") for _ in range(3)]
+        talks = [talk(s.__enter__()) for s in socks]
+        for t in talks[:2]:
+            t.send(type="plan", scenario=walled_scene, planner="rrt", params=LONG)
+            t.until_type("events")
+        talks[2].send(type="plan", scenario=walled_scene, planner="rrt", params=LONG)
+        err = talks[2].recv()
+        assert err["code"] == 429 and "server" in err["message"]
+        for t in talks[:2]:
+            t.send(type="cancel")
+            t.run_to_end()
+        for s in socks:
+            s.__exit__(None, None, None)
+
+
+def test_disconnect_stops_the_planner_thread(make_app, walled_scene, talk, helpers):
+    app = make_app()
+    with TestClient(app) as c:
+        with c.websocket_connect("/ws/plan") as ws:
+            t = talk(ws)
+            t.send(type="plan", scenario=walled_scene, planner="rrt", params=LONG, speed=50)
+            t.until_type("events")
+            assert len(run_threads()) == 1 and app.state.limiter.active == 1
+        t0 = time.perf_counter()
+        assert helpers.wait_for(lambda: not run_threads(), 1.0), run_threads()
+        assert time.perf_counter() - t0 < 1.0
+        assert helpers.wait_for(lambda: app.state.limiter.active == 0, 0.5)
+
+
+def test_disconnect_while_paused_with_a_full_queue(make_app, walled_scene, talk, helpers):
+    app = make_app()
+    with TestClient(app) as c:
+        with c.websocket_connect("/ws/plan") as ws:
+            t = talk(ws)
+            t.send(type="plan", scenario=walled_scene, planner="rrt", params=LONG, paused=True)
+            t.until_type("state")
+            time.sleep(0.3)  # the worker fills the bounded queue and blocks
+        assert helpers.wait_for(lambda: not run_threads(), 1.0), run_threads()
+        assert app.state.limiter.active == 0
+
+
+def test_a_slow_reader_holds_the_planner_back(make_app, walled_scene, talk):
+    """Backpressure: while the client reads nothing, the planner stops at the bounded queue."""
+    app = make_app(chunk_events=16, queue_chunks=2, max_events_per_frame=16)
+    with TestClient(app) as c, c.websocket_connect("/ws/plan") as ws:
+        t = talk(ws)
+        t.send(type="plan", scenario=walled_scene, planner="rrt", params=LONG, paused=True)
+        t.until_type("state")
+        time.sleep(0.5)
+        t.send(type="cancel")
+        got = t.run_to_end()
+        stats = got[-2]["stats"]
+        # queued chunks, one in the worker's hands, plus at most a chunk of events in flight
+        assert stats["nodes"] < 100, stats
+
+
+def test_ping_pong_and_control_without_a_run(client, talk):
+    with client.websocket_connect("/ws/plan") as ws:
+        t = talk(ws)
+        t.send(type="ping")
+        assert t.recv() == {"type": "pong"}
+        for kind in ("pause", "resume", "cancel", "step"):
+            t.send(type=kind)
+            err = t.recv()
+            assert err["type"] == "error" and err["code"] == 400 and "no run" in err["message"]
