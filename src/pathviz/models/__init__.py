@@ -7,6 +7,7 @@ from collections.abc import Callable
 import numpy as np
 
 from pathviz.models.base import RobotModel
+from pathviz.models.car import DubinsCar, ReedsSheppCar
 from pathviz.models.diff_drive import DiffDrive
 from pathviz.models.holonomic import Holonomic
 from pathviz.scenario import RobotSpec, ScenarioError
@@ -16,6 +17,8 @@ __all__ = ["RobotModel", "MODELS", "build_model", "MODEL_INFO"]
 MODELS: dict[str, Callable[[RobotSpec], RobotModel]] = {
     "holonomic": lambda spec: Holonomic(np.array(spec.footprint)),
     "diff_drive": lambda spec: DiffDrive(np.array(spec.footprint)),
+    "dubins": lambda spec: DubinsCar(np.array(spec.footprint), spec.turning_radius or 1.0),
+    "reeds_shepp": lambda spec: ReedsSheppCar(np.array(spec.footprint), spec.turning_radius or 1.0),
 }
 
 MODEL_INFO: dict[str, str] = {
