@@ -39,17 +39,27 @@ function keyName(e) {
 }
 
 const BY_KEY = new Map(SHORTCUTS.flatMap((s) => s.keys.map((k) => [k, s.command])));
+const TEXT_INPUTS = new Set(["text", "number", "search", "email", "url", "password", "tel"]);
+
+function typingIn(el) {
+  if (!el) return false;
+  if (el.isContentEditable || el.tagName === "TEXTAREA" || el.tagName === "SELECT") return true;
+  return el.tagName === "INPUT" && TEXT_INPUTS.has(el.type);
+}
 
 /** Dispatch key presses on `target` to `commands[name]()`; typing in form fields is left alone. */
 export function bindKeys(target, commands) {
   target.addEventListener("keydown", (e) => {
     const el = e.target;
-    const typing = el && (el.isContentEditable || ["INPUT", "SELECT", "TEXTAREA"].includes(el.tagName));
-    if (typing && e.key !== "Escape") return;
+    if (typingIn(el) && e.key !== "Escape") return;
     if (e.altKey) return;
     const name = e.key === "?" ? "?" : keyName(e);
     const command = BY_KEY.get(name);
     if (!command || !commands[command]) return;
+    // A dialog open: it keeps its own keys (Escape closes it); only '?' toggles the help.
+    if (document.querySelector("dialog[open]") && command !== "help") return;
+    // Arrow-like keys on a slider move the slider.
+    if (el && el.tagName === "INPUT" && el.type === "range" && ["Home", "End"].includes(e.key)) return;
     if (el && el.tagName === "BUTTON" && (e.key === " " || e.key === "Enter")) return;
     e.preventDefault();
     commands[command]();

@@ -147,6 +147,7 @@ async function boot() {
     try { await navigator.clipboard.writeText(input.value); app.message("link copied"); } catch { input.select(); }
   });
   bindKeys(document, commands);
+  window.addEventListener("pagehide", () => app.saveNow());
   new Controller(canvas, app);
 
   // Canvas size follows its box, in device pixels.

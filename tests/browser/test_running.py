@@ -1,0 +1,129 @@
+"""Running planners in a real browser: streaming, pause and step, replay, drive, share links."""
+
+from __future__ import annotations
+
+import pytest
+
+pytestmark = pytest.mark.browser
+
+
+def test_rrt_connect_on_reeds_shepp_finds_a_path_with_reversals(applet):
+    applet.open_example("parallel_parking_reeds_shepp")
+    applet.choose_planner("rrt-connect")
+    applet.set_speed(None)
+    applet.command("run")
+    applet.wait("p.mode === 'done'", timeout=30_000)
+    assert applet.get("solved"), applet.get("statusText")
+    assert applet.get("pathLength") > 5
+    assert applet.get("nodeCount") >= 2
+    assert applet.get("result.status") == "solved"
+    assert "solved" in applet.get("statusText")
+    segments = applet.page.evaluate(
+        "() => window.pathviz.stats && document.querySelector('[data-stat=path_length]').textContent")
+    assert segments.endswith(" m")
+    applet.wait("p.layerComplete")
+    applet.screenshot("run-reeds-shepp")
+
+    applet.page.keyboard.press("d")  # drive along the path
+    applet.wait("p.driving")
+    applet.page.wait_for_timeout(1200)
+    applet.screenshot("drive-reeds-shepp")
+
+
+def test_rrt_connect_holonomic_streams_and_solves(applet):
+    applet.open_example("maze_holonomic")
+    applet.choose_planner("rrt-connect")
+    applet.set_speed(None)
+    applet.command("run")
+    applet.wait("p.mode === 'done'", timeout=30_000)
+    assert applet.get("solved")
+    assert applet.get("applied") == applet.get("received") > 10
+
+
+def test_pause_and_step_one_event(applet):
+    applet.open_example("maze_holonomic")
+    applet.choose_planner("rrt")
+    applet.set_speed(20)
+    applet.command("run")
+    applet.wait("p.received > 5")
+    applet.page.keyboard.press("Space")
+    applet.wait("p.mode === 'paused' && p.runState === 'paused'")
+    applet.page.wait_for_timeout(300)
+    before = applet.get("received")
+    applet.page.wait_for_timeout(300)
+    assert applet.get("received") == before  # paused: nothing more arrives
+    applet.command("step")
+    applet.wait(f"p.received === {before + 1} && p.applied === {before + 1}")
+    applet.page.wait_for_timeout(300)
+    assert applet.get("received") == before + 1
+    assert applet.get("mode") == "paused"
+    status = applet.get("statusText")
+    assert status and status != "paused: press Step for one event"
+    applet.screenshot("paused-step")
+    applet.page.keyboard.press("x")  # stop
+    applet.wait("p.mode === 'done' && p.result && p.result.status === 'stopped'")
+
+
+def test_replay_forwards_and_back(applet):
+    applet.open_example("open_holonomic")
+    applet.choose_planner("rrt")
+    applet.set_speed(None)
+    applet.command("run")
+    applet.wait("p.mode === 'done'", timeout=30_000)
+    total = applet.get("received")
+    nodes = applet.get("nodeCount")
+    assert total > 10
+    scrub = applet.page.locator("#scrub")
+    scrub.fill("0")
+    applet.wait("p.applied === 0 && p.nodeCount === 0")
+    half = total // 2
+    scrub.fill(str(half))
+    applet.wait(f"p.applied === {half}")
+    assert 0 < applet.get("nodeCount") <= nodes
+    applet.page.keyboard.press(",")  # one event back
+    applet.wait(f"p.applied === {half - 1}")
+    applet.set_speed(50)
+    applet.command("replay")  # plays forwards from here
+    applet.wait("p.replaying")
+    applet.page.wait_for_timeout(400)
+    applet.screenshot("replay")
+    applet.set_speed(None)
+    applet.wait(f"p.applied === {total} && !p.replaying", timeout=10_000)
+    assert applet.get("nodeCount") == nodes and applet.get("solved")
+    applet.command("replayBack")  # and backwards to the start
+    applet.wait("p.applied === 0 && !p.replaying", timeout=10_000)
+
+
+def test_save_and_reopen_by_link(applet, browser_context):
+    applet.open_example("maze_holonomic")
+    applet.page.keyboard.press("p")
+    for x, y in [(2, 30), (6, 30), (4, 34)]:
+        applet.click_world(x, y)
+    applet.page.keyboard.press("Enter")
+    applet.wait("p.obstacleCount === 6")
+    applet.choose_planner("rrt")
+    applet.page.locator("#planner-form input[name=seed]").fill("4242")
+    applet.page.locator("#planner-form input[name=seed]").press("Tab")
+    applet.set_param("range", 2.5)
+    applet.wait("p.settings.seed === 4242 && p.settings.params.range === 2.5")
+    applet.command("share")
+    applet.page.wait_for_selector("#share-dialog[open]")
+    url = applet.page.locator("#share-url").input_value()
+    assert "/s/" in url
+    scene = applet.get("scenario")
+    applet.screenshot("share-dialog")
+
+    other = browser_context.browser.new_context(viewport={"width": 1280, "height": 720})
+    try:
+        page = other.new_page()
+        page.goto(url)
+        page.wait_for_selector("#applet[data-ready=true]")
+        page.wait_for_function("() => window.pathviz.scenarioId !== null")
+        assert page.evaluate("() => window.pathviz.scenario.obstacles") == scene["obstacles"]
+        assert page.evaluate("() => window.pathviz.scenario.start") == scene["start"]
+        settings = page.evaluate("() => window.pathviz.settings")
+        assert settings["planner"] == "rrt" and settings["seed"] == 4242
+        assert settings["params"]["range"] == 2.5
+        page.screenshot(path=str(applet.screenshot("share-dialog").parent / "share-reopened.png"))
+    finally:
+        other.close()
