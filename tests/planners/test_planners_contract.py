@@ -21,7 +21,9 @@ from pathviz.problem import Termination
 from pathviz.run import collect, plan, setup
 from pathviz.scenario import load_example
 
-SCENARIOS = ["open_holonomic", "maze_holonomic", "maze_diff_drive"]
+SCENARIOS = ["open_holonomic", "maze_holonomic", "maze_diff_drive", "open_dubins",
+             "open_reeds_shepp", "parallel_parking_reeds_shepp", "narrow_passage_reeds_shepp",
+             "maze_reeds_shepp", "dead_end_uturn_reeds_shepp"]
 PLANNER_NAMES = sorted(PLANNERS)
 
 
@@ -35,13 +37,20 @@ def check_solution(name, sol: SolutionFound, resolution=0.1):
     for a, b in zip(sol.paths, sol.paths[1:], strict=False):
         assert np.allclose(a.end[:2], b.start[:2], atol=1e-9)
     assert sol.length <= sol.raw_length + 1e-9
+    if ex.robot.model == "dubins":
+        assert all(seg.direction == 1 for p in sol.paths for seg in p.segments)
+    if ex.robot.model in ("dubins", "reeds_shepp"):
+        # the exact curves really are the car's: curvature never above 1 / r
+        for p in sol.paths:
+            for seg in p.segments:
+                assert abs(seg.turn) <= seg.length / ex.robot.turning_radius + 1e-9
     assert sol.length == pytest.approx(sum(p.length for p in sol.paths))
 
 
 @pytest.mark.parametrize("planner", PLANNER_NAMES)
 @pytest.mark.parametrize("name", SCENARIOS)
 def test_solves_example(planner, name):
-    r = collect(plan(load_example(name), planner, seed=1), keep=True)
+    r = collect(plan(load_example(name), planner, {"time_limit": 60}, seed=1), keep=True)
     assert r.finished.status is Status.SOLVED, r.finished.reason
     check_solution(name, r.solution)
     st = r.finished.stats
@@ -133,3 +142,9 @@ def test_planner_params_are_checked():
         list(plan(load_example("open_holonomic"), "rrt", {"range": -1}))
     with pytest.raises(ScenarioError, match="unknown planner"):
         list(plan(load_example("open_holonomic"), "astar"))
+
+
+@pytest.mark.parametrize("planner", PLANNER_NAMES)
+def test_dubins_dead_end_has_no_path(planner):
+    r = collect(plan(load_example("dead_end_uturn_dubins"), planner, {"max_nodes": 400}, seed=0))
+    assert r.finished.status is Status.NO_PATH and r.solution is None
