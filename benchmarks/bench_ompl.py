@@ -122,7 +122,7 @@ class OmplProblem:
     def solve(self, planner: str, seed: int, time_limit: float, pathviz_spacing: bool
               ) -> tuple[bool, bool, float, float | None]:
         """One OMPL run: (solved and valid, exact but invalid, solve time, path length)."""
-        ou.RNG.setSeed(seed)
+        ou.RNG.setSeed(seed + 1)  # OMPL ignores a seed of 0
         ss = og.SimpleSetup(self.space)
         ss.setStateValidityChecker(self.is_valid)
         si = ss.getSpaceInformation()
@@ -132,7 +132,7 @@ class OmplProblem:
         for st, pose in ((start, self.scenario.start), (goal, self.scenario.goal)):
             st.setX(pose[0])
             st.setY(pose[1])
-            st.setYaw(pose[2])
+            st.setYaw(math.remainder(pose[2], 2 * math.pi))  # OMPL's SO2 bounds: [-pi, pi]
         ss.setStartAndGoalStates(start, goal)
         ss.setPlanner(PLANNERS[planner](si))
         ss.setup()
