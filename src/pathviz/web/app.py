@@ -12,6 +12,7 @@ from fastapi.templating import Jinja2Templates
 
 from pathviz.web.assets import asset_dir
 from pathviz.web.errors import BodyLimit, install_error_handlers
+from pathviz.web.gate import ComputeGate
 from pathviz.web.limits import RunLimiter
 from pathviz.web.routes import api, pages, scenarios, stream
 from pathviz.web.settings import Settings
@@ -37,6 +38,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.settings = settings
     app.state.store = ScenarioStore(settings.resolved_db_path())
     app.state.limiter = RunLimiter(settings.max_runs, settings.max_runs_per_client)
+    app.state.gate = ComputeGate(settings.compute_slots)
     app.state.templates_dir = templates_dir
     templates = Jinja2Templates(directory=templates_dir)
     templates.env.globals["has_static"] = lambda path: (static_dir / path).is_file()
@@ -86,7 +88,8 @@ def serve(host: str = "127.0.0.1", port: int = 8000, db: str | None = None) -> N
     settings = Settings(db_path=Path(db)) if db else Settings()
     app = create_app(settings)
     sock = _bind(host, port)
-    config = uvicorn.Config(app, ws_max_size=4 * settings.max_body_bytes, log_level="info")
+    config = uvicorn.Config(app, ws_max_size=4 * settings.max_body_bytes, log_level="info",
+                            ws_per_message_deflate=settings.ws_compression)
     sys.stdout.write(f"pathviz is running at {url_for_host(host, sock.getsockname()[1])}\n")
     sys.stdout.flush()
     uvicorn.Server(config).run(sockets=[sock])

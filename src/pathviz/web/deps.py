@@ -8,11 +8,12 @@ from fastapi import Depends
 from fastapi.templating import Jinja2Templates
 from starlette.requests import HTTPConnection
 
+from pathviz.web.gate import ComputeGate
 from pathviz.web.limits import RunLimiter
 from pathviz.web.settings import Settings, get_settings
 from pathviz.web.store import ScenarioStore
 
-__all__ = ["SettingsDep", "StoreDep", "TemplatesDep", "LimiterDep", "ClientDep"]
+__all__ = ["SettingsDep", "StoreDep", "TemplatesDep", "LimiterDep", "ClientDep", "GateDep"]
 
 
 def get_store(conn: HTTPConnection) -> ScenarioStore:
@@ -27,6 +28,10 @@ def get_limiter(conn: HTTPConnection) -> RunLimiter:
     return conn.app.state.limiter
 
 
+def get_gate(conn: HTTPConnection) -> ComputeGate:
+    return conn.app.state.gate
+
+
 def get_client(conn: HTTPConnection) -> str:
     """The client's address (runs are limited per address)."""
     return conn.client.host if conn.client else "unknown"
@@ -37,3 +42,4 @@ StoreDep = Annotated[ScenarioStore, Depends(get_store)]
 TemplatesDep = Annotated[Jinja2Templates, Depends(get_templates)]
 LimiterDep = Annotated[RunLimiter, Depends(get_limiter)]
 ClientDep = Annotated[str, Depends(get_client)]
+GateDep = Annotated[ComputeGate, Depends(get_gate)]

@@ -15,6 +15,7 @@ from pathviz.params import resolve
 from pathviz.problem import Termination
 from pathviz.run import collect, get_planner, plan
 from pathviz.scenario import Scenario, ScenarioError, parse_scenario
+from pathviz.web.gate import ComputeGate
 from pathviz.web.limits import capped_params
 from pathviz.web.schemas import PlanSettings
 
@@ -82,10 +83,12 @@ def prepare(body: PlanSettings, settings: Any, max_seconds: float | None = None)
     return Job(scenario, cls.name, params, body.seed)
 
 
-def plan_once(job: Job, term: Termination, include_tree: bool = False) -> dict[str, Any]:
+def plan_once(job: Job, term: Termination, include_tree: bool = False,
+              gate: ComputeGate | None = None) -> dict[str, Any]:
     """Run ``job`` to its end (blocking) and summarise it as a PlanResponse body."""
     try:
-        result = collect(job.events(term), keep=include_tree)
+        events = job.events(term)
+        result = collect(iter(gate.gated(events) if gate else events), keep=include_tree)
     except ScenarioError as exc:
         raise InputError.from_scenario(exc) from None
     fin = result.finished

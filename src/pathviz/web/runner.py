@@ -14,7 +14,7 @@ import concurrent.futures
 import json
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from typing import Any, TypeVar
 
@@ -23,6 +23,7 @@ from pathviz.params import resolve
 from pathviz.problem import Termination
 from pathviz.run import get_planner, plan
 from pathviz.scenario import Scenario
+from pathviz.web.gate import ComputeGate
 from pathviz.web.limits import Slot
 
 __all__ = ["EventPump", "Started", "Chunk", "Failed", "Item", "run_in_thread", "run_bounded",
@@ -57,6 +58,10 @@ class Failed:
 Item = Started | Chunk | Failed
 
 
+class _Gone(Exception):
+    """The client left before the run could start."""
+
+
 @dataclass(slots=True)
 class EventPump:
     """One run: ``start()``, then ``await get()``: Started (or Failed), then Chunks to the end."""
@@ -70,6 +75,7 @@ class EventPump:
     chunk_seconds: float = 0.01
     depth: int = 4
     name: str = "pathviz-run"
+    gate: ComputeGate | None = None
     term: Termination = field(default_factory=Termination)
     queue: asyncio.Queue[Item] = field(init=False)
     thread: threading.Thread = field(init=False)
@@ -119,11 +125,22 @@ class EventPump:
             except concurrent.futures.CancelledError:
                 return False
 
+    def _setup(self) -> tuple[dict[str, Any], Any]:
+        if self.gate is not None and not self.gate.acquire(self._abandoned.is_set):
+            raise _Gone
+        try:
+            values = resolve(get_planner(self.planner).params, self.params)
+            return values, plan(self.scenario, self.planner, self.params, self.seed, self.term)
+        finally:
+            if self.gate is not None:
+                self.gate.release()
+
     def _work(self) -> None:
         try:
             try:
-                values = resolve(get_planner(self.planner).params, self.params)
-                events = plan(self.scenario, self.planner, self.params, self.seed, self.term)
+                values, events = self._setup()
+            except _Gone:
+                return
             except Exception as exc:  # bad input: reported to the client
                 self._put(Failed(exc))
                 return
@@ -140,26 +157,43 @@ class EventPump:
 
     def _pump(self, events: Any) -> bool:
         """Hand all events over; False if the stream ended without a Finished event."""
-        buf: list[str] = []
+        it = iter(events)
         solution: dict[str, Any] | None = None
-        flushed = time.perf_counter()
-        for ev in events:
-            if self._abandoned.is_set():
+        while not self._abandoned.is_set():
+            if self.gate is not None and not self.gate.acquire(self._abandoned.is_set):
                 return True
+            try:
+                buf, end, sol = self._slice(it)
+            finally:
+                if self.gate is not None:
+                    self.gate.release()
+            solution = sol or solution
+            if end is not None:
+                self._put(Chunk(buf, end, solution))
+                return True
+            if not buf:
+                return False  # the generator ran dry without a Finished event
+            if not self._put(Chunk(buf)):
+                return True
+        return True
+
+    def _slice(self, it: Iterator[Any]) -> tuple[list[str], dict[str, Any] | None, Any]:
+        """Step the planner for one chunk: up to ``chunk_events`` events or ``chunk_seconds``."""
+        buf: list[str] = []
+        solution = None
+        deadline = time.perf_counter() + self.chunk_seconds
+        for ev in it:
             d = ev.to_dict()
             buf.append(encode(d))
             if isinstance(ev, SolutionFound):
                 solution = d
             elif isinstance(ev, Finished):
-                self._put(Chunk(buf, d, solution))
-                return True
-            now = time.perf_counter()
-            if len(buf) >= self.chunk_events or now - flushed >= self.chunk_seconds:
-                if not self._put(Chunk(buf)):
-                    return True
-                buf = []
-                flushed = now
-        return self._abandoned.is_set()
+                return buf, d, solution
+            if len(buf) >= self.chunk_events or time.perf_counter() >= deadline:
+                break
+            if self._abandoned.is_set():
+                break
+        return buf, None, solution
 
 
 async def run_in_thread(fn: Callable[[], T], name: str = "pathviz-worker") -> T:

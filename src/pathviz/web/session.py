@@ -9,6 +9,7 @@ from typing import Any
 from starlette.websockets import WebSocket, WebSocketDisconnect
 
 from pathviz.scenario import ScenarioError
+from pathviz.web.gate import ComputeGate
 from pathviz.web.limits import RunLimiter, TooManyRuns
 from pathviz.web.messages import BadMessage, PlanMessage, SpeedMessage, StepMessage, parse_message
 from pathviz.web.planning import InputError, prepare
@@ -24,8 +25,10 @@ log = logging.getLogger(__name__)
 class StreamSession:
     """Serves one client: at most one run at a time (a new ``plan`` cancels the current run)."""
 
-    def __init__(self, ws: WebSocket, settings: Settings, limiter: RunLimiter, client: str) -> None:
+    def __init__(self, ws: WebSocket, settings: Settings, limiter: RunLimiter, client: str,
+                 gate: ComputeGate | None = None) -> None:
         self.ws, self.settings, self.limiter, self.client = ws, settings, limiter, client
+        self.gate = gate
         self.lock = asyncio.Lock()
         self.run: StreamRun | None = None
         self.runs = 0
@@ -103,8 +106,9 @@ class StreamSession:
         self.runs += 1
         s = self.settings
         pump = EventPump(job.scenario, job.planner, job.params, job.seed, slot,
-                         chunk_events=s.chunk_events, chunk_seconds=s.frame_interval_s / 2,
-                         depth=s.queue_chunks, name=f"pathviz-run-{id(self):x}-{self.runs}")
+                         chunk_events=s.chunk_events, chunk_seconds=s.compute_slice_s,
+                         depth=s.queue_chunks, name=f"pathviz-run-{id(self):x}-{self.runs}",
+                         gate=self.gate)
         self.run = StreamRun(self.runs, pump, job.planner, job.seed, self.lock, self.ws.send_text,
                              s, self.report, speed=msg.speed, paused=msg.paused)
         self.run.start()

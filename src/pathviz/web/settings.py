@@ -44,6 +44,10 @@ class Settings(BaseSettings):
     chunk_events: int = Field(256, gt=0, description="Events the worker hands over at once")
     queue_chunks: int = Field(4, gt=0, description="Chunks waiting between worker and sender")
     cancel_grace_s: float = Field(2.0, gt=0, description="Wait for a cancelled worker at most")
+    ws_compression: bool = Field(
+        False, description="Offer permessage-deflate on WebSockets (costs server CPU per frame)")
+    compute_slots: int = Field(2, gt=0, description="Planner threads computing at once")
+    compute_slice_s: float = Field(0.008, gt=0, description="Planning slice between turns")
 
     def resolved_db_path(self) -> Path:
         return self.db_path if self.db_path is not None else default_db_path()

@@ -9,7 +9,7 @@ from fastapi.responses import JSONResponse
 
 from pathviz.problem import Termination
 from pathviz.web.catalog import example_infos, example_json, model_infos, planner_infos
-from pathviz.web.deps import ClientDep, LimiterDep, SettingsDep
+from pathviz.web.deps import ClientDep, GateDep, LimiterDep, SettingsDep
 from pathviz.web.errors import ERROR_RESPONSES
 from pathviz.web.planning import plan_once, prepare, validate
 from pathviz.web.runner import run_bounded
@@ -30,25 +30,25 @@ router = APIRouter(prefix="/api", tags=["api"])
 
 
 @router.get("/models", response_model=list[ModelInfo])
-def get_models() -> list[ModelInfo]:
+async def get_models() -> list[ModelInfo]:
     """Robot models, the robot fields each needs and whether this server can plan for it."""
     return model_infos()
 
 
 @router.get("/planners", response_model=list[PlannerInfo])
-def get_planners() -> list[PlannerInfo]:
+async def get_planners() -> list[PlannerInfo]:
     """Planners with their declared parameters (type, default, range, unit)."""
     return planner_infos()
 
 
 @router.get("/examples", response_model=list[ExampleInfo])
-def get_examples() -> list[ExampleInfo]:
+async def get_examples() -> list[ExampleInfo]:
     """The bundled example scenarios."""
     return example_infos()
 
 
 @router.get("/examples/{name}", responses={404: {"description": "No such example"}})
-def get_example(name: str) -> dict[str, Any]:
+async def get_example(name: str) -> dict[str, Any]:
     """One example scenario, exactly as in its file."""
     data = example_json(name)
     if data is None:
@@ -59,11 +59,12 @@ def get_example(name: str) -> dict[str, Any]:
 @router.post("/plan", response_model=PlanResponse,
              responses={**ERROR_RESPONSES, 429: {"description": "Too many runs at once"}})
 async def post_plan(body: PlanRequest, settings: SettingsDep, limiter: LimiterDep,
-                    client: ClientDep) -> JSONResponse:
+                    gate: GateDep, client: ClientDep) -> JSONResponse:
     """Plan to the end in a worker thread; budgets above the server's caps are refused (422)."""
     job = prepare(body, settings, max_seconds=settings.request_timeout_s)
     slot = limiter.acquire(client)
-    out = await run_bounded(lambda term: plan_once(job, term, body.include_tree), Termination(),
+    out = await run_bounded(lambda term: plan_once(job, term, body.include_tree, gate),
+                            Termination(),
                             settings.request_timeout_s + 1.0, settings.cancel_grace_s + 1.0, slot)
     return JSONResponse(out)
 

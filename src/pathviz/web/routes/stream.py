@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from fastapi import APIRouter, WebSocket
 
-from pathviz.web.deps import ClientDep, LimiterDep, SettingsDep
+from pathviz.web.deps import ClientDep, GateDep, LimiterDep, SettingsDep
 from pathviz.web.session import StreamSession
 
 __all__ = ["router"]
@@ -14,6 +14,6 @@ router = APIRouter()
 
 @router.websocket("/ws/plan")
 async def ws_plan(websocket: WebSocket, settings: SettingsDep, limiter: LimiterDep,
-                  client: ClientDep) -> None:
+                  gate: GateDep, client: ClientDep) -> None:
     """Plan, pause, resume, step, change speed and cancel over one socket."""
-    await StreamSession(websocket, settings, limiter, client).serve()
+    await StreamSession(websocket, settings, limiter, client, gate).serve()
