@@ -229,4 +229,8 @@ def test_openapi_documents_the_api(client):
     plan_op = paths["/api/plan"]["post"]
     assert {"200", "400", "413", "422", "429"} <= set(plan_op["responses"])
     assert "PlanRequest" in json.dumps(plan_op["requestBody"])
-    assert client.get("/docs").status_code == 200
+    page = client.get("/docs")
+    assert page.status_code == 200 and "/openapi.json" in page.text
+    assert "cdn" not in page.text.lower() and "https://" not in page.text
+    assert client.get("/_docs/swagger-ui-bundle.js").status_code == 200
+    assert client.get("/_docs/swagger-ui.css").status_code == 200

@@ -14,7 +14,7 @@ from pathviz.web.assets import asset_dir
 from pathviz.web.errors import BodyLimit, install_error_handlers
 from pathviz.web.gate import ComputeGate
 from pathviz.web.limits import RunLimiter
-from pathviz.web.routes import api, pages, scenarios, stream
+from pathviz.web.routes import api, docs, pages, scenarios, stream
 from pathviz.web.settings import Settings
 from pathviz.web.store import ScenarioStore
 
@@ -34,7 +34,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     settings = settings if settings is not None else Settings()
     static_dir = asset_dir("static", settings.static_dir)
     templates_dir = asset_dir("templates", settings.templates_dir)
-    app = FastAPI(title="pathviz", version="0.1.0", description=DESCRIPTION)
+    app = FastAPI(title="pathviz", version="0.1.0", description=DESCRIPTION, docs_url=None,
+                  redoc_url=None)
     app.state.settings = settings
     app.state.store = ScenarioStore(settings.resolved_db_path())
     app.state.limiter = RunLimiter(settings.max_runs, settings.max_runs_per_client)
@@ -46,7 +47,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.add_middleware(BodyLimit, max_bytes=settings.max_body_bytes)
     install_error_handlers(app)
     app.mount("/static", StaticFiles(directory=static_dir, check_dir=False), name="static")
-    for module in (api, scenarios, stream, pages):
+    docs.mount_assets(app)
+    for module in (api, scenarios, stream, docs, pages):
         app.include_router(module.router)
     return app
 

@@ -1,5 +1,5 @@
 """HTTP and WebSocket routers, one per concern."""
 
-from pathviz.web.routes import api, pages, scenarios, stream
+from pathviz.web.routes import api, docs, pages, scenarios, stream
 
-__all__ = ["api", "pages", "scenarios", "stream"]
+__all__ = ["api", "docs", "pages", "scenarios", "stream"]
