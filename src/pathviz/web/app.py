@@ -44,7 +44,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     templates = Jinja2Templates(directory=templates_dir)
     templates.env.globals["has_static"] = lambda path: (static_dir / path).is_file()
     app.state.templates = templates
-    app.add_middleware(BodyLimit, max_bytes=settings.max_body_bytes)
+    app.add_middleware(BodyLimit, max_bytes=settings.max_body_bytes,
+                       timeout_s=settings.request_timeout_s)
     install_error_handlers(app)
     app.mount("/static", StaticFiles(directory=static_dir, check_dir=False), name="static")
     docs.mount_assets(app)

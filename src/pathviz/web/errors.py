@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import asyncio
+import time
 from typing import Any
 
 from fastapi import FastAPI, Request
@@ -66,11 +68,13 @@ def install_error_handlers(app: FastAPI) -> None:
 
 
 class BodyLimit:
-    """ASGI middleware: 413 for HTTP bodies over ``max_bytes`` (declared or actually sent)."""
+    """ASGI middleware: 413 for HTTP bodies over ``max_bytes`` (declared or actually sent), 408
+    for a body that takes longer than ``timeout_s`` to arrive."""
 
-    def __init__(self, app: ASGIApp, max_bytes: int) -> None:
+    def __init__(self, app: ASGIApp, max_bytes: int, timeout_s: float = 10.0) -> None:
         self.app = app
         self.max_bytes = max_bytes
+        self.timeout_s = timeout_s
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http":
@@ -82,8 +86,14 @@ class BodyLimit:
             return
         chunks: list[bytes] = []
         size = 0
+        deadline = time.monotonic() + self.timeout_s
         while True:
-            msg = await receive()
+            try:
+                msg = await asyncio.wait_for(receive(), deadline - time.monotonic())
+            except TimeoutError:
+                await self._reject(scope, receive, send, 408,
+                                   f"request body not received within {self.timeout_s:g} s")
+                return
             if msg["type"] != "http.request":
                 break  # disconnected
             chunks.append(msg.get("body", b""))
@@ -105,7 +115,8 @@ class BodyLimit:
 
         await self.app(scope, replay, send)
 
-    async def _reject(self, scope: Scope, receive: Receive, send: Send) -> None:
-        msg = f"request body larger than {self.max_bytes} bytes"
-        resp = JSONResponse({"detail": [{"loc": ["body"], "msg": msg}]}, status_code=413)
+    async def _reject(self, scope: Scope, receive: Receive, send: Send, status: int = 413,
+                      msg: str = "") -> None:
+        msg = msg or f"request body larger than {self.max_bytes} bytes"
+        resp = JSONResponse({"detail": [{"loc": ["body"], "msg": msg}]}, status_code=status)
         await resp(scope, receive, send)
