@@ -27,6 +27,9 @@ import numpy as np
 import shapely
 from numpy.typing import NDArray
 
+from pathviz.geometry.discs import Cover
+from pathviz.geometry.se2 import transform_points
+
 __all__ = ["CollisionChecker", "Collision", "BOUNDS"]
 
 BOUNDS = -1  # obstacle index reported when a footprint leaves the bounds
@@ -50,15 +53,18 @@ class CollisionChecker:
     obstacles : list of (K, 2) vertex arrays.
     place : function mapping poses (N, dim) to a list of world outlines, each (N, M, 2).
     rho : radius of a circle about the pose's reference point containing every outline, metres.
+    cover : body-frame discs covering the outline and one inside it (default: the circle of
+        radius ``rho`` and the disc of radius ``inner`` about the reference point).
     """
 
     def __init__(self, bounds, obstacles, place, rho: float, cell: float | None = None,
-                 inner: float = 0.0) -> None:
+                 inner: float = 0.0, cover: Cover | None = None) -> None:
         self.bounds = np.asarray(bounds, dtype=np.float64)
         self.obstacles = [np.asarray(o, dtype=np.float64) for o in obstacles]
         self.place = place
         self.rho = float(rho)
-        self.inner = float(inner)
+        self.cover = cover or Cover(np.zeros((1, 2)), self.rho, np.zeros(2), float(inner))
+        self._disc_points = np.vstack([self.cover.centres, self.cover.inner_centre[None, :]])
         self.checks = 0
         self.geoms = np.array([shapely.Polygon(o) for o in self.obstacles], dtype=object)
         if len(self.geoms):
@@ -69,7 +75,7 @@ class CollisionChecker:
     def _build_grid(self, cell: float | None) -> None:
         xmin, ymin, xmax, ymax = self.bounds
         extent = max(xmax - xmin, ymax - ymin)
-        self.cell = float(cell or max(extent / 256.0, self.rho / 4.0, 1e-3))
+        self.cell = float(cell or max(extent / 256.0, self.cover.radius / 4.0, 1e-3))
         nx = max(1, math.ceil((xmax - xmin) / self.cell))
         ny = max(1, math.ceil((ymax - ymin) / self.cell))
         self.safe = np.ones((nx, ny), dtype=bool)
@@ -81,15 +87,15 @@ class CollisionChecker:
         gx, gy = np.meshgrid(cx, cy, indexing="ij")
         half = self.cell * math.sqrt(0.5)
         union = shapely.union_all(self.geoms)
-        margin = self.rho + half + 1e-9
+        margin = self.cover.radius + half + 1e-9
         grown = shapely.buffer(union, margin, quad_segs=4)
         # Vertices of the buffer's arcs lie on the true offset curve and its chords fall inside it:
         # pad by the chord's sagitta so the polygon contains the whole grown obstacle.
         grown = shapely.buffer(grown, margin * (1 - math.cos(math.pi / 16)), quad_segs=1)
         shapely.prepare(grown)
         self.safe = ~shapely.intersects_xy(grown, gx.ravel(), gy.ravel()).reshape(nx, ny)
-        depth = self.inner - half - 1e-9
-        if self.inner > 0:
+        depth = self.cover.inner_radius - half - 1e-9
+        if self.cover.inner_radius > 0:
             # Buffer polygons lie inside the true offset (chords cut arcs), so a centre inside
             # them is truly within ``depth`` of an obstacle (or inside one, for depth < 0).
             core = shapely.buffer(union, depth, quad_segs=4) if depth else union
@@ -109,10 +115,8 @@ class CollisionChecker:
         xmin, ymin, xmax, ymax = self.bounds
         x, y, r = poses[:, 0], poses[:, 1], self.rho
         near_edge = (x - xmin < r) | (xmax - x < r) | (y - ymin < r) | (ymax - y < r)
-        ix = np.minimum(((x - xmin) / self.cell).astype(np.int64), self.safe.shape[0] - 1)
-        iy = np.minimum(((y - ymin) / self.cell).astype(np.int64), self.safe.shape[1] - 1)
-        ix, iy = np.maximum(ix, 0), np.maximum(iy, 0)
-        band = ~self.safe[ix, iy]
+        discs = transform_points(poses, self._disc_points)
+        band = ~self._all_in(self.safe, discs[:, :-1])
         look = np.flatnonzero(near_edge | band)
         if look.size == 0:
             return hit
@@ -124,7 +128,7 @@ class CollisionChecker:
             hit[look[out]] = BOUNDS
         if not len(self.geoms):
             return hit
-        doomed = self.doomed[ix[look], iy[look]] & (hit[look] == -2)
+        doomed = self._any_in(self.doomed, discs[look, -1:]) & (hit[look] == -2)
         hit[look[doomed]] = _SOME
         todo_local = np.flatnonzero(band[look] & (hit[look] == -2))
         if todo_local.size == 0:
@@ -146,6 +150,22 @@ class CollisionChecker:
                 free_rows = hit[rows] == -2
                 hit[rows[free_rows]] = oi[first][free_rows]
         return hit
+
+    def _lookup(self, grid: NDArray[np.bool_], pts: NDArray[np.float64]) -> NDArray[np.bool_]:
+        """``grid`` at the cells of ``pts`` (N, n, 2); False for points off the grid."""
+        fx = (pts[..., 0] - self.bounds[0]) / self.cell
+        fy = (pts[..., 1] - self.bounds[1]) / self.cell
+        nx, ny = grid.shape
+        on = (fx >= 0) & (fy >= 0) & (fx < nx) & (fy < ny)
+        ix = np.where(on, fx, 0).astype(np.int64)
+        iy = np.where(on, fy, 0).astype(np.int64)
+        return on & grid[ix, iy]
+
+    def _all_in(self, grid: NDArray[np.bool_], pts: NDArray[np.float64]) -> NDArray[np.bool_]:
+        return self._lookup(grid, pts).all(axis=1)
+
+    def _any_in(self, grid: NDArray[np.bool_], pts: NDArray[np.float64]) -> NDArray[np.bool_]:
+        return self._lookup(grid, pts).any(axis=1)
 
     def is_free(self, poses: NDArray[np.float64]) -> NDArray[np.bool_]:
         """Whether each pose (N, dim) is collision free: a boolean array (N,)."""

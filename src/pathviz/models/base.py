@@ -9,7 +9,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pathviz.geometry.angles import wrap_to_pi
-from pathviz.geometry.se2 import circumscribed_radius, inscribed_radius
+from pathviz.geometry.discs import cover_polygon
+from pathviz.geometry.se2 import circumscribed_radius
 from pathviz.steering.base import LocalPath
 
 __all__ = ["RobotModel", "Pose", "Poses"]
@@ -35,7 +36,7 @@ class RobotModel(ABC):
     def __init__(self, footprint: NDArray[np.float64], turning_radius: float | None = None) -> None:
         self.footprint = np.asarray(footprint, dtype=np.float64)
         self.rho = circumscribed_radius(self.footprint)
-        self.inner_radius = inscribed_radius(self.footprint)
+        self.cover = cover_polygon(self.footprint)
         self.turning_radius = turning_radius
 
     @property

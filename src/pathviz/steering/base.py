@@ -139,11 +139,15 @@ class LocalPath:
 
         Returns an array (K, dim) with headings wrapped to [-pi, pi).
         """
-        sw = self.sweep(rho) if self.segments else np.zeros(0)
-        total = float(sw.sum())
-        n = max(1, math.ceil(total / resolution)) if total > 0 else 1
-        sigma = np.linspace(0.0, total, n + 1)
-        out = self._at_measure(sigma, sw)
+        counts = [math.ceil((sg.length + rho * abs(sg.turn)) / resolution) for sg in self.segments]
+        out = np.empty((1 + max(1, sum(counts)), self.start.shape[0]))
+        out[:] = self.start
+        starts, k = self._starts, 1
+        for i, (seg, n) in enumerate(zip(self.segments, counts, strict=True)):
+            if n:
+                frac = np.arange(1, n + 1) / n
+                out[k : k + n, :3] = _advance(np.broadcast_to(starts[i], (n, 3)), seg, frac)
+                k += n
         out[:, 2] = np.mod(out[:, 2] + np.pi, 2 * np.pi) - np.pi
         out[-1] = self.end
         out[-1, 2] = wrap_to_pi(self.end[2])
