@@ -6,6 +6,7 @@ import asyncio
 import logging
 from typing import Any
 
+from starlette.concurrency import run_in_threadpool
 from starlette.websockets import WebSocket, WebSocketDisconnect
 
 from pathviz.scenario import ScenarioError
@@ -20,6 +21,7 @@ from pathviz.web.settings import Settings
 __all__ = ["StreamSession"]
 
 log = logging.getLogger(__name__)
+_INLINE_BYTES = 64 * 1024
 
 
 class StreamSession:
@@ -80,7 +82,8 @@ class StreamSession:
             await self.error(f"message larger than {self.settings.max_body_bytes} bytes", 413)
             return
         try:
-            msg = parse_message(text)
+            big = len(text) > _INLINE_BYTES  # large scenes are decoded off the event loop
+            msg = await run_in_threadpool(parse_message, text) if big else parse_message(text)
         except BadMessage as exc:
             await self.error(exc.message, exc.code, exc.loc)
             return
@@ -95,7 +98,7 @@ class StreamSession:
         if self.run is not None and not self.run.done:
             await self.run.stop()
         try:
-            job = prepare(msg, self.settings)
+            job = await run_in_threadpool(prepare, msg, self.settings)  # shapely checks: off-loop
             slot = self.limiter.acquire(self.client)
         except InputError as exc:
             await self.report(exc)

@@ -6,6 +6,7 @@ from typing import Annotated, Any
 
 from fastapi import APIRouter, Body, HTTPException
 from fastapi.responses import JSONResponse
+from starlette.concurrency import run_in_threadpool
 
 from pathviz.problem import Termination
 from pathviz.web.catalog import example_infos, example_json, model_infos, planner_infos
@@ -61,7 +62,7 @@ async def get_example(name: str) -> dict[str, Any]:
 async def post_plan(body: PlanRequest, settings: SettingsDep, limiter: LimiterDep,
                     gate: GateDep, client: ClientDep) -> JSONResponse:
     """Plan to the end in a worker thread; budgets above the server's caps are refused (422)."""
-    job = prepare(body, settings, max_seconds=settings.request_timeout_s)
+    job = await run_in_threadpool(prepare, body, settings, settings.request_timeout_s)
     slot = limiter.acquire(client)
     out = await run_bounded(lambda term: plan_once(job, term, body.include_tree, gate),
                             Termination(),
