@@ -223,12 +223,13 @@ def test_path_reaches_goal(q0: np.ndarray, q1: np.ndarray, radius: float) -> Non
     assert np.allclose(samples[0], [q0[0], q0[1], wrapped(q0[2])])
     assert np.allclose(samples[-1, :2], q1[:2], rtol=0, atol=1e-9 * radius)
     assert abs(wrapped(samples[-1, 2] - q1[2])) <= 1e-9
-    if len(samples) > 1:  # curvature and speed bounds between consecutive samples
-        step = path.length / (len(samples) - 1)
-        dth = np.abs(np.angle(np.exp(1j * np.diff(samples[:, 2]))))
-        assert np.all(dth <= step / radius * (1 + 1e-9) + 1e-10)
-        moved = np.hypot(*np.diff(samples[:, :2], axis=0).T)
-        assert np.all(moved <= step * (1 + 1e-9) + 1e-12)
+    # Curvature bound between consecutive samples: on a curve of radius >= r, two points a chord
+    # c apart differ in heading by at most 2 asin(c / 2r).
+    chord = np.hypot(*np.diff(samples[:, :2], axis=0).T)
+    dth = np.abs(np.angle(np.exp(1j * np.diff(samples[:, 2]))))
+    assert np.all(chord <= 0.05 * radius * (1 + 1e-9) + 1e-12)
+    assert np.all(dth <= 2 * np.arcsin(np.minimum(1, chord / (2 * radius))) * (1 + 1e-6) + 1e-10)
+    assert all(abs(s.turn) <= s.length / radius * (1 + 1e-12) for s in path.segments)
     # cusps: direction changes between consecutive non-empty segments, at most two in any word
     signs = [s.direction for s in path.segments]
     assert path.cusps == sum(a != b for a, b in itertools.pairwise(signs)) <= 2
@@ -245,7 +246,8 @@ def test_metric_properties(q0: np.ndarray, q1: np.ndarray, radius: float) -> Non
     assert d <= dubins_path(q0, q1, radius).length * (1 + 1e-12) + 1e-12
     euclid = math.hypot(q1[0] - q0[0], q1[1] - q0[1])
     assert d >= euclid * (1 - 1e-12) - 1e-12
-    assert d >= reeds_shepp_lower_bound(q0, q1[None], radius)[0] * (1 - 1e-12) - 1e-12
+    # the straight line is taken for goals within 1e-12 rad of the start's heading
+    assert d >= reeds_shepp_lower_bound(q0, q1[None], radius)[0] * (1 - 1e-12) - 2e-12 * radius
 
 
 @settings(max_examples=200, deadline=None)

@@ -20,6 +20,7 @@ __all__ = [
     "HALF_PI",
     "PI",
     "TWO_PI",
+    "INV_TWO_PI",
     "jit",
     "wrap_pi",
     "wrap_2pi",
@@ -34,6 +35,7 @@ F = TypeVar("F", bound=Callable[..., Any])
 PI = math.pi
 HALF_PI = 0.5 * math.pi
 TWO_PI = 2.0 * math.pi
+INV_TWO_PI = 1.0 / TWO_PI
 EPS = 1e-12
 """Slack (in radius units) for the sign tests of segment lengths, far below any tolerance used."""
 
@@ -46,7 +48,7 @@ def jit(fn: F) -> F:
 @jit
 def wrap_pi(a: float) -> float:
     """``a`` modulo 2 pi in (-pi, pi]."""
-    r = a - TWO_PI * math.floor(a / TWO_PI)
+    r = a - TWO_PI * math.floor(a * INV_TWO_PI)
     if r > PI:
         r -= TWO_PI
     return r
@@ -55,7 +57,7 @@ def wrap_pi(a: float) -> float:
 @jit
 def wrap_2pi(a: float) -> float:
     """``a`` modulo 2 pi in [0, 2 pi), with values within EPS below 2 pi read as 0."""
-    r = a - TWO_PI * math.floor(a / TWO_PI)
+    r = a - TWO_PI * math.floor(a * INV_TWO_PI)
     if r >= TWO_PI - EPS:
         r = 0.0
     return r

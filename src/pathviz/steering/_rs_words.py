@@ -39,7 +39,16 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from pathviz.steering._jit import EPS, HALF_PI, PI, jit, local_goal, wrap_pi
+from pathviz.steering._jit import (
+    EPS,
+    HALF_PI,
+    INV_TWO_PI,
+    PI,
+    TWO_PI,
+    jit,
+    local_goal,
+    wrap_pi,
+)
 
 __all__ = ["PATTERNS", "SIGNS", "rs_solve", "rs_batch"]
 
@@ -65,114 +74,210 @@ SIGNS: tuple[tuple[int, ...], ...] = (
 
 State = tuple[float, int, float, float, float]
 
+SLACK = 1e-9
+"""Relative slack of the sign pre-tests on sines (the exact tests allow EPS on the angles)."""
+MARGIN = 1e-9
+"""Lower bounds are lowered by this (radius units) before they prune, far above rounding."""
+
 
 @jit
-def _take(st: State, length: float, code: int, t: float, u: float, v: float) -> State:
+def _lb_wrap(a: float) -> float:
+    """The representative of ``a`` modulo 2 pi in [-MARGIN, 2 pi - MARGIN)."""
+    b = a + MARGIN
+    return b - TWO_PI * math.floor(b * INV_TWO_PI) - MARGIN
+
+
+@jit
+def _bound(zr: float, zi: float, zn: float, ts: float, vk: float, cb: float, sb: float,
+           vs: float, rest: float, lbd: float, best: float) -> float:
+    """A lower bound on the length of one word, or inf where its sign pre-tests fail.
+
+    The word's first arc is t = arg(zr + i zi), |z| = zn, driven in direction ``ts``; its last
+    arc is v = vk t + b modulo 2 pi (cb, sb = cos b, sin b), driven in direction ``vs`` (0:
+    either); its length is |t| + |v| + rest, and ``lbd`` bounds |t| + |v| from below. Chord
+    bounds (|a| >= |e^(ia) - 1|) are only computed while the bound is below ``best``.
+    """
+    sl = SLACK * zn
+    if ts * zi < -sl:
+        return math.inf
+    zvi = vk * zi
+    cv = cb * zr - sb * zvi  # e^(iv) zn
+    sv = sb * zr + cb * zvi
+    if vs * sv < -sl:
+        return math.inf
+    lb = rest + lbd
+    if lb - MARGIN < best and zn > 0.0:
+        chords = (math.sqrt((zr - zn) ** 2 + zi * zi) + math.sqrt((cv - zn) ** 2 + sv * sv)) / zn
+        lb = max(lb, rest + chords)
+    return lb
+
+
+@jit
+def _exact(st: State, code: int, zr: float, zi: float, ts: float, vk: float, b: float, vs: float,
+           rest: float, u: float) -> State:
+    """The word of :func:`_bound` solved exactly, kept in ``st`` if valid and shorter."""
+    t = math.atan2(zi, zr)
+    if ts * t < -EPS:
+        return st
+    v = wrap_pi(vk * t + b)
+    if vs * v < -EPS:
+        return st
+    length = abs(t) + abs(v) + rest
     if length < st[0]:
         return (length, code, t, u, v)
     return st
 
 
 @jit
-def _cheap(st: State, c: int, pf: float, ra: float, ta: float, rb: float, tb: float) -> State:
-    """Words 0, 7 and 9 (no transcendental function beyond the polar coordinates)."""
-    t = wrap_pi(ta)
-    v = wrap_pi(pf - t)
-    if t >= -EPS and v >= -EPS:
-        st = _take(st, abs(t) + ra + abs(v), c, t, ra, v)
-    if rb >= 2.0:
-        u = 2.0 - rb
-        t = wrap_pi(tb + HALF_PI)
-        v = wrap_pi(t + HALF_PI - pf)
-        if t >= -EPS and v <= EPS:
-            st = _take(st, abs(t) + HALF_PI - u + abs(v), 28 + c, t, u, v)
-        t = wrap_pi(tb + PI)
-        v = wrap_pi(t - HALF_PI - pf)
-        if t <= EPS and v >= -EPS:
-            st = _take(st, abs(t) + HALF_PI - u + abs(v), 36 + c, t, u, v)
+def _cand(st: State, code: int, zr: float, zi: float, zn: float, ts: float, vk: float, b: float,
+          cb: float, sb: float, vs: float, rest: float, u: float, lbd: float) -> State:
+    """Solve one word exactly unless its lower bound shows that it cannot beat ``st``."""
+    if _bound(zr, zi, zn, ts, vk, cb, sb, vs, rest, lbd, st[0]) - MARGIN >= st[0]:
+        return st
+    return _exact(st, code, zr, zi, ts, vk, b, vs, rest, u)
+
+
+@jit
+def _centres(x: float, y: float, s: float, c: float, m: int) -> tuple[float, float, float, float]:
+    """Centre differences A and B of reflection ``m`` (goal (x, -y, -phi) when m = 1)."""
+    sg = 1.0 - 2.0 * m
+    return x - sg * s, sg * y - 1.0 + c, x + sg * s, sg * y - 1.0 - c
+
+
+Args = tuple[int, float, float, float, float, float, float, float, float, float, float, float,
+             float]
+
+
+@jit
+def _cheap_args(j: int, f: int, m: int, phi: float, s: float, c: float, xa: float, ya: float,
+                xb: float, yb: float, ra: float, rb: float) -> Args:
+    """Arguments of :func:`_cand` for word 0, 7 or 9 (j = 0, 1, 2), whose bounds are exact.
+
+    Returns (code, zr, zi, zn, ts, vk, b, cb, sb, vs, rest, u, lbd); zn < 0 if infeasible.
+    """
+    fs = 1.0 - 2.0 * f
+    sg = fs * (1.0 - 2.0 * m)
+    pf, sf = sg * phi, sg * s
+    k = 2 * m + f
+    if j == 0:
+        return (k, fs * xa, ya, ra, 1.0, -1.0, pf, c, sf, 1.0, ra, ra, _lb_wrap(pf))
+    u = 2.0 - rb
+    zn = rb if rb >= 2.0 else -1.0
+    if j == 1:
+        return (28 + k, -yb, fs * xb, zn, 1.0, 1.0, HALF_PI - pf, sf, c, -1.0, HALF_PI - u, u,
+                _lb_wrap(pf - HALF_PI))
+    return (36 + k, -fs * xb, -yb, zn, -1.0, 1.0, -HALF_PI - pf, -sf, -c, 1.0, HALF_PI - u, u,
+            _lb_wrap(-HALF_PI - pf))
+
+
+@jit
+def _cheap_pick(low: float, pick: Args, m: int, phi: float, s: float, c: float, xa: float,
+                ya: float, xb: float, yb: float, ra: float, rb: float) -> tuple[float, Args]:
+    """The word 0, 7 or 9 of reflection ``m`` with the least bound, if below ``low``."""
+    for f in range(2):
+        for j in range(3):
+            a = _cheap_args(j, f, m, phi, s, c, xa, ya, xb, yb, ra, rb)
+            if a[3] >= 0.0:
+                lb = _bound(a[1], a[2], a[3], a[4], a[5], a[7], a[8], a[9], a[10], a[12],
+                            -math.inf)
+                if lb < low:
+                    low, pick = lb, a
+    return low, pick
+
+
+@jit
+def _cheap_all(st: State, m: int, phi: float, s: float, c: float, xa: float, ya: float,
+               xb: float, yb: float, ra: float, rb: float) -> State:
+    """Words 0, 7 and 9 of reflection ``m``, each solved unless its bound rules it out."""
+    for f in range(2):
+        for j in range(3):
+            a = _cheap_args(j, f, m, phi, s, c, xa, ya, xb, yb, ra, rb)
+            if a[3] >= 0.0:
+                st = _cand(st, a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8], a[9], a[10],
+                           a[11], a[12])
     return st
 
 
 @jit
-def _rest(st: State, m: int, pr: float, ra: float, ta: float, rb2: float, rb: float,
-          tb: float) -> State:
-    """Words 1-6, 8 and 10 for both time flips of one reflection ``m``."""
+def _rest(st: State, m: int, phi: float, s: float, c: float, xa: float, ya: float, xb: float,
+          yb: float, ra: float, rb: float) -> State:
+    """Words 1-6, 8 and 10 of reflection ``m``, for both time flips."""
+    ra2 = xa * xa + ya * ya
+    rb2 = xb * xb + yb * yb
+    turn = abs(wrap_pi(phi))  # |t| + |v| >= |t - v| = |phi| for words 1, 5 and 10
     # 1: L S R
     if rb2 >= 4.0:
         u = math.sqrt(rb2 - 4.0)
-        if u < st[0]:
-            a = math.atan2(2.0, u)
+        if u + turn - MARGIN < st[0]:
             for f in range(2):
-                pf, tbf = (pr, tb) if f == 0 else (-pr, PI - tb)
-                t = wrap_pi(tbf + a)
-                v = wrap_pi(t - pf)
-                if t >= -EPS and v >= -EPS:
-                    st = _take(st, abs(t) + u + abs(v), 4 + 2 * m + f, t, u, v)
-    # 2, 3: L R L with a cusp after the first or the second arc
-    if ra <= 4.0 and 0.5 * ra < st[0]:
-        h = math.asin(min(1.0, 0.25 * ra))
-        for f in range(2):
-            pf, taf = (pr, ta) if f == 0 else (-pr, PI - ta)
-            t = wrap_pi(taf + PI - h)
-            v = wrap_pi(pf - t - 2.0 * h)
-            if t >= -EPS:
-                st = _take(st, abs(t) + 2.0 * h + abs(v), 8 + 2 * m + f, t, -2.0 * h, v)
-            t = wrap_pi(taf + h)
-            v = wrap_pi(pf - t + 2.0 * h)
-            if t >= -EPS and v <= EPS:
-                st = _take(st, abs(t) + 2.0 * h + abs(v), 12 + 2 * m + f, t, 2.0 * h, v)
-    # 4: L R | L R, both roots of rho_B = 2 |2 cos u - 1|
-    if rb <= 2.0:
-        for k in range(2):
-            u = math.acos(0.25 * (2.0 + rb)) if k == 0 else math.acos(0.25 * (2.0 - rb))
-            off = HALF_PI if k == 0 else -HALF_PI
-            for f in range(2):
-                pf, tbf = (pr, tb) if f == 0 else (-pr, PI - tb)
-                t = wrap_pi(tbf + off + u)
-                v = wrap_pi(t - 2.0 * u - pf)
-                if t >= -EPS and v <= EPS:
-                    st = _take(st, abs(t) + 2.0 * u + abs(v), 16 + 2 * m + f, t, u, v)
-    # 5: L | R L | R
-    cu = (20.0 - rb2) / 16.0
-    if -1.0 <= cu <= 1.0:
-        u = -math.acos(cu)
-        if -2.0 * u < st[0]:
-            b = math.atan2(-math.sqrt(1.0 - cu * cu), 2.0 - cu)
-            for f in range(2):
-                pf, tbf = (pr, tb) if f == 0 else (-pr, PI - tb)
-                t = wrap_pi(tbf + HALF_PI - b)
-                v = wrap_pi(t - pf)
-                if t >= -EPS and v >= -EPS:
-                    st = _take(st, abs(t) - 2.0 * u + abs(v), 20 + 2 * m + f, t, u, v)
-    # 6, 8: L | R(pi/2) S L and L S R(pi/2) | L
-    ra2 = ra * ra
+                fs = 1.0 - 2.0 * f
+                pf, sf, xbf = fs * (1.0 - 2.0 * m) * phi, fs * (1.0 - 2.0 * m) * s, fs * xb
+                st = _cand(st, 4 + 2 * m + f, xbf * u - 2.0 * yb, 2.0 * xbf + yb * u, rb2, 1.0,
+                           1.0, -pf, c, -sf, 1.0, u, u, turn)
+    # 6, 8: L | R(pi/2) S L and L S R(pi/2) | L; heading phi = t + pi/2 + v
     if ra2 >= 8.0:
         r = math.sqrt(ra2 - 4.0)
         u = 2.0 - r
-        if HALF_PI - u < st[0]:
-            q = math.atan(0.5 * r)
+        if HALF_PI - u - MARGIN < st[0]:
             for f in range(2):
-                pf, taf = (pr, ta) if f == 0 else (-pr, PI - ta)
-                t = wrap_pi(taf + PI - q)
-                v = wrap_pi(pf - HALF_PI - t)
-                if t >= -EPS and v <= EPS:
-                    st = _take(st, abs(t) + HALF_PI - u + abs(v), 24 + 2 * m + f, t, u, v)
-                t = wrap_pi(taf + HALF_PI + q)
-                v = wrap_pi(pf - t - HALF_PI)
-                if t <= EPS and v >= -EPS:
-                    st = _take(st, abs(t) + HALF_PI - u + abs(v), 32 + 2 * m + f, t, u, v)
+                fs = 1.0 - 2.0 * f
+                pf, sf, xaf = fs * (1.0 - 2.0 * m) * phi, fs * (1.0 - 2.0 * m) * s, fs * xa
+                q = abs(wrap_pi(pf - HALF_PI))
+                st = _cand(st, 24 + 2 * m + f, -2.0 * xaf - r * ya, r * xaf - 2.0 * ya, ra2, 1.0,
+                           -1.0, pf - HALF_PI, sf, -c, -1.0, HALF_PI - u, u, q)
+                st = _cand(st, 32 + 2 * m + f, -r * xaf - 2.0 * ya, 2.0 * xaf - r * ya, ra2, -1.0,
+                           -1.0, pf - HALF_PI, sf, -c, 1.0, HALF_PI - u, u, q)
     # 10: L | R(pi/2) S L(pi/2) | R
     if rb2 >= 20.0:
         w = math.sqrt(rb2 - 4.0)
         u = 4.0 - w
-        if PI - u < st[0]:
-            a = math.atan2(w, -2.0)
+        if PI - u + turn - MARGIN < st[0]:
             for f in range(2):
-                pf, tbf = (pr, tb) if f == 0 else (-pr, PI - tb)
-                t = wrap_pi(tbf + a)
-                v = wrap_pi(t - pf)
-                if t >= -EPS and v >= -EPS:
-                    st = _take(st, abs(t) + PI - u + abs(v), 40 + 2 * m + f, t, u, v)
+                fs = 1.0 - 2.0 * f
+                pf, sf, xbf = fs * (1.0 - 2.0 * m) * phi, fs * (1.0 - 2.0 * m) * s, fs * xb
+                st = _cand(st, 40 + 2 * m + f, -2.0 * xbf - w * yb, w * xbf - 2.0 * yb, rb2, 1.0,
+                           1.0, -pf, c, -sf, 1.0, PI - u, u, turn)
+    # 2, 3: L R L with a cusp after the first or the second arc; phi = t -/+ 2h + v
+    if ra <= 4.0 and 0.5 * ra - MARGIN < st[0]:
+        sh = 0.25 * ra
+        ch = math.sqrt(max(0.0, 1.0 - sh * sh))
+        h = math.asin(min(1.0, sh))
+        c2, s2 = 1.0 - 2.0 * sh * sh, 2.0 * sh * ch
+        for f in range(2):
+            fs = 1.0 - 2.0 * f
+            pf, sf, xaf = fs * (1.0 - 2.0 * m) * phi, fs * (1.0 - 2.0 * m) * s, fs * xa
+            st = _cand(st, 8 + 2 * m + f, -xaf * ch - ya * sh, xaf * sh - ya * ch, ra, 1.0, -1.0,
+                       pf - 2.0 * h, c * c2 + sf * s2, sf * c2 - c * s2, 0.0, 2.0 * h, -2.0 * h,
+                       abs(wrap_pi(pf - 2.0 * h)))
+            st = _cand(st, 12 + 2 * m + f, xaf * ch - ya * sh, xaf * sh + ya * ch, ra, 1.0, -1.0,
+                       pf + 2.0 * h, c * c2 - sf * s2, sf * c2 + c * s2, -1.0, 2.0 * h, 2.0 * h,
+                       abs(wrap_pi(pf + 2.0 * h)))
+    # 4: L R | L R, from rho_B = 2 (2 cos u - 1) (the other root, u > pi/3, is never shorter)
+    if rb <= 2.0:
+        cu = 0.25 * (2.0 + rb)
+        su = math.sqrt(max(0.0, 1.0 - cu * cu))
+        u = math.acos(cu)
+        if 2.0 * u - MARGIN < st[0]:
+            c2, s2 = 1.0 - 2.0 * su * su, 2.0 * su * cu
+            for f in range(2):
+                fs = 1.0 - 2.0 * f
+                pf, sf, xbf = fs * (1.0 - 2.0 * m) * phi, fs * (1.0 - 2.0 * m) * s, fs * xb
+                cc, ss = c2 * c - s2 * sf, s2 * c + c2 * sf  # cos, sin of 2 u + phi
+                st = _cand(st, 16 + 2 * m + f, -xbf * su - yb * cu, xbf * cu - yb * su, rb, 1.0,
+                           1.0, -2.0 * u - pf, cc, -ss, -1.0, 2.0 * u, u, _lb_wrap(2.0 * u + pf))
+    # 5: L | R L | R
+    cu = (20.0 - rb2) / 16.0
+    if -1.0 <= cu <= 1.0:
+        u = -math.acos(cu)
+        if turn - 2.0 * u - MARGIN < st[0]:
+            sq = math.sqrt(max(0.0, 1.0 - cu * cu))
+            zn = rb * math.sqrt(5.0 - 4.0 * cu)
+            for f in range(2):
+                fs = 1.0 - 2.0 * f
+                pf, sf, xbf = fs * (1.0 - 2.0 * m) * phi, fs * (1.0 - 2.0 * m) * s, fs * xb
+                st = _cand(st, 20 + 2 * m + f, -xbf * sq - yb * (2.0 - cu),
+                           xbf * (2.0 - cu) - yb * sq, zn, 1.0, 1.0, -pf, c, -sf, 1.0, -2.0 * u,
+                           u, turn)
     return st
 
 
@@ -188,29 +293,25 @@ def rs_solve(x: float, y: float, phi: float) -> State:
         return abs(x), 0 if x >= 0.0 else 1, 0.0, abs(x), 0.0
     s = math.sin(phi)
     c = math.cos(phi)
-    st = (math.inf, 0, 0.0, 0.0, 0.0)
-    # Reflection m = 0, 1: goal (x, sg y, sg phi).
-    pr0, pr1 = phi, -phi
-    xa0, ya0 = x - s, y - 1.0 + c
-    xb0, yb0 = x + s, y - 1.0 - c
-    xa1, ya1 = x + s, -y - 1.0 + c
-    xb1, yb1 = x - s, -y - 1.0 - c
+    xa0, ya0, xb0, yb0 = _centres(x, y, s, c, 0)
+    xa1, ya1, xb1, yb1 = _centres(x, y, s, c, 1)
     ra0 = math.sqrt(xa0 * xa0 + ya0 * ya0)
+    rb0 = math.sqrt(xb0 * xb0 + yb0 * yb0)
     ra1 = math.sqrt(xa1 * xa1 + ya1 * ya1)
-    rb20 = xb0 * xb0 + yb0 * yb0
-    rb21 = xb1 * xb1 + yb1 * yb1
-    rb0 = math.sqrt(rb20)
-    rb1 = math.sqrt(rb21)
-    ta0 = math.atan2(ya0, xa0)
-    ta1 = math.atan2(ya1, xa1)
-    tb0 = math.atan2(yb0, xb0)
-    tb1 = math.atan2(yb1, xb1)
-    st = _cheap(st, 0, pr0, ra0, ta0, rb0, tb0)
-    st = _cheap(st, 1, -pr0, ra0, PI - ta0, rb0, PI - tb0)
-    st = _cheap(st, 2, pr1, ra1, ta1, rb1, tb1)
-    st = _cheap(st, 3, -pr1, ra1, PI - ta1, rb1, PI - tb1)
-    st = _rest(st, 0, pr0, ra0, ta0, rb20, rb0, tb0)
-    st = _rest(st, 1, pr1, ra1, ta1, rb21, rb1, tb1)
+    rb1 = math.sqrt(xb1 * xb1 + yb1 * yb1)
+    # Words 0, 7 and 9 have exact bounds: solve the least, and the others only if that fails.
+    pick = _cheap_args(0, 0, 0, phi, s, c, xa0, ya0, xb0, yb0, ra0, rb0)
+    low, pick = _cheap_pick(math.inf, pick, 0, phi, s, c, xa0, ya0, xb0, yb0, ra0, rb0)
+    low, pick = _cheap_pick(low, pick, 1, phi, s, c, xa1, ya1, xb1, yb1, ra1, rb1)
+    st = (math.inf, 0, 0.0, 0.0, 0.0)
+    if low < math.inf:
+        st = _exact(st, pick[0], pick[1], pick[2], pick[4], pick[5], pick[6], pick[9], pick[10],
+                    pick[11])
+    if not st[0] <= low + MARGIN:
+        st = _cheap_all(st, 0, phi, s, c, xa0, ya0, xb0, yb0, ra0, rb0)
+        st = _cheap_all(st, 1, phi, s, c, xa1, ya1, xb1, yb1, ra1, rb1)
+    st = _rest(st, 0, phi, s, c, xa0, ya0, xb0, yb0, ra0, rb0)
+    st = _rest(st, 1, phi, s, c, xa1, ya1, xb1, yb1, ra1, rb1)
     return st
 
 
