@@ -1,4 +1,4 @@
-"""WebSocket /ws/plan: a run streamed, every control message, errors, limits and disconnects."""
+"""WebSocket /ws/plan: a run streamed, determinism, batching and every control message."""
 
 from __future__ import annotations
 
