@@ -11,7 +11,7 @@ from typing import Any
 
 from pathviz.params import parse_assignment
 from pathviz.planners import PLANNERS
-from pathviz.run import collect, get_planner, setup, run_setup
+from pathviz.run import collect, get_planner, run_setup, setup
 from pathviz.scenario import ScenarioError, example_names, load_example, load_scenario
 
 __all__ = ["main"]

@@ -75,7 +75,7 @@ class Event:
 
 @dataclass(frozen=True, slots=True)
 class SampleDrawn(Event):
-    """A random configuration was drawn (``free`` tells whether it is collision free, if checked)."""
+    """A random configuration was drawn; ``free`` says if it is collision free (None: unchecked)."""
 
     type: ClassVar[str] = "sample"
     iteration: int

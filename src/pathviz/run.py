@@ -43,7 +43,8 @@ def get_planner(name: str) -> type[Planner]:
 def _check_pose(space: PlanningSpace, pose: np.ndarray, field_name: str) -> None:
     hit = space.checker.first_collision(pose[None, :])
     if hit is not None:
-        what = "leaves the bounds" if hit.obstacle == BOUNDS else f"collides with obstacle {hit.obstacle}"
+        what = ("leaves the bounds" if hit.obstacle == BOUNDS
+                else f"collides with obstacle {hit.obstacle}")
         raise ScenarioError.at([field_name], f"the robot's footprint at the {field_name} {what}")
 
 
@@ -57,7 +58,8 @@ def setup(scenario: Scenario, planner: str = "rrt-connect", params: Mapping[str,
                                cover=model.cover)
     rng = np.random.default_rng(seed)
     space = PlanningSpace(model, checker, values["resolution"], rng)
-    start, goal = model.normalize(np.array(scenario.start)), model.normalize(np.array(scenario.goal))
+    start = model.normalize(np.array(scenario.start))
+    goal = model.normalize(np.array(scenario.goal))
     _check_pose(space, start, "start")
     _check_pose(space, goal, "goal")
     checker.checks = 0
@@ -106,7 +108,7 @@ def _solution(s: Setup, raw: list) -> SolutionFound:
 
 @dataclass(slots=True)
 class Result:
-    """A finished run collected: the final event, the solution (if any) and, optionally, all events."""
+    """A finished run: the final event, the solution (if any) and, optionally, every event."""
 
     finished: Finished
     solution: SolutionFound | None

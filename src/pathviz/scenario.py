@@ -45,7 +45,7 @@ ModelName = Literal["holonomic", "diff_drive", "dubins", "reeds_shepp", "trailer
 
 
 class ScenarioError(ValueError):
-    """Bad input: ``errors`` is a list of ``{"loc": [...], "msg": str}``; ``too_large`` marks size limits."""
+    """Bad input: ``errors`` lists ``{"loc": [...], "msg": str}``; ``too_large``: over a limit."""
 
     def __init__(self, errors: list[dict[str, Any]], too_large: bool = False) -> None:
         self.errors = errors
@@ -190,7 +190,8 @@ def load_scenario(path: str | Path) -> Scenario:
     try:
         data = json.loads(text)
     except json.JSONDecodeError as exc:
-        raise ScenarioError.at(["file"], f"not valid JSON: {exc.msg} at line {exc.lineno}") from None
+        msg = f"not valid JSON: {exc.msg} at line {exc.lineno}"
+        raise ScenarioError.at(["file"], msg) from None
     return parse_scenario(data)
 
 

@@ -8,7 +8,8 @@ from numpy.typing import NDArray
 __all__ = ["transform_points", "circumscribed_radius", "inscribed_radius"]
 
 
-def transform_points(poses: NDArray[np.float64], points: NDArray[np.float64]) -> NDArray[np.float64]:
+def transform_points(poses: NDArray[np.float64], points: NDArray[np.float64]
+                     ) -> NDArray[np.float64]:
     """Place body-frame ``points`` (M, 2) at each of ``poses`` (N, >=3: x, y, theta, ...).
 
     Returns world coordinates of shape (N, M, 2).

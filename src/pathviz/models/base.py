@@ -65,7 +65,7 @@ class RobotModel(ABC):
         return out
 
     def lower_bound(self, a: Pose, b: Poses) -> NDArray[np.float64]:
-        """A cheap bound with ``lower_bound <= distance`` (here: Euclidean distance of positions)."""
+        """A cheap bound ``lower_bound <= distance`` (here: Euclidean distance of positions)."""
         return np.hypot(b[:, 0] - a[0], b[:, 1] - a[1])
 
     @abstractmethod

@@ -1,4 +1,4 @@
-"""What every planner shares: declared parameters, the event-generator interface, extension, paths."""
+"""What every planner shares: declared parameters, the event-generator interface, extension."""
 
 from __future__ import annotations
 
@@ -22,7 +22,8 @@ __all__ = ["Planner", "Extend", "COMMON_PARAMS", "RANGE", "Solve"]
 
 COMMON_PARAMS: tuple[Param, ...] = (
     Param("time_limit", float, 10.0, 0.01, 120.0, "Stop after this long", "s"),
-    Param("max_nodes", int, 20_000, 2, 200_000, "Stop when the trees or roadmap hold this many nodes"),
+    Param("max_nodes", int, 20_000, 2, 200_000,
+          "Stop when the trees or roadmap hold this many nodes"),
     Param("max_iterations", int, 200_000, 1, 2_000_000, "Stop after this many iterations"),
     Param("resolution", float, 0.1, 0.005, 5.0,
           "Collision-check step: no point of the robot moves farther between checked poses", "m"),

@@ -57,10 +57,11 @@ class Roadmap:
 class PRM(Planner):
     name = "prm"
     label = "PRM"
-    summary = "Roadmap of random free poses, each joined to its k nearest; then A* from start to goal."
+    summary = "Roadmap of random free poses, each joined to its k nearest; A* from start to goal."
     multi_query = True
     params = (Param("samples", int, 300, 2, 100_000, "Free poses added to the roadmap per batch"),
-              Param("neighbors", int, 10, 1, 100, "Nearest nodes each node tries to connect to (k)"),
+              Param("neighbors", int, 10, 1, 100,
+                    "Nearest nodes each node tries to connect to (k)"),
               Param("max_edge", float, 1000.0, 0.05, 10_000.0,
                     "Longest local path tried as a roadmap edge (a cost)", "m"),
               *COMMON_PARAMS)

@@ -1,4 +1,4 @@
-"""A search tree: poses, parents and the local paths that reach each node; shared by tree planners."""
+"""A search tree: poses, parents and the local paths reaching each node (all tree planners)."""
 
 from __future__ import annotations
 
@@ -14,7 +14,7 @@ __all__ = ["Tree"]
 
 
 class Tree:
-    """Nodes of one tree. A START tree's edges run parent -> child; a GOAL tree's run child -> parent.
+    """Nodes of one tree. START tree edges run parent -> child; GOAL tree edges child -> parent.
 
     ``nearest(q)`` measures in the direction the tree grows: from a node to ``q`` for START trees,
     from ``q`` to a node for GOAL trees (the two differ for Dubins cars).

@@ -2,9 +2,9 @@
 
 Every segment moves the reference point a signed distance ``direction * length`` along the heading
 while the heading changes by ``turn`` at a constant rate. That one rule covers straight lines
-(``turn == 0``), arcs of radius ``length / |turn|`` (Dubins and Reeds-Shepp words) and turns on the
-spot (``length == 0``). Holonomic robots use one ``H`` segment: a straight translation along the fixed
-world-frame ``course`` while the heading turns linearly.
+(``turn == 0``), arcs of radius ``length / |turn|`` (Dubins and Reeds-Shepp words) and turns on
+the spot (``length == 0``). Holonomic robots use one ``H`` segment: a straight translation along
+the fixed world-frame ``course`` while the heading turns linearly.
 """
 
 from __future__ import annotations
@@ -226,7 +226,8 @@ class LocalPath:
         out = []
         for i, seg in enumerate(self.segments):
             n = max(1, math.ceil((seg.length + abs(seg.turn)) / step))
-            pts = _advance(np.repeat(self._starts[i : i + 1], n + 1, 0), seg, np.linspace(0, 1, n + 1))
+            frac = np.linspace(0, 1, n + 1)
+            pts = _advance(np.repeat(self._starts[i : i + 1], n + 1, 0), seg, frac)
             out.append((seg.direction, pts[:, :2]))
         return out
 
