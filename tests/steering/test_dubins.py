@@ -146,6 +146,14 @@ def test_batch_matches_single_path() -> None:
         np.testing.assert_allclose(batch[::7], single, rtol=1e-12, atol=1e-12)
 
 
+def test_large_batches_split_across_threads_agree() -> None:
+    rng = np.random.default_rng(9)
+    q = np.column_stack([rng.uniform(-20, 20, (9000, 2)), rng.uniform(-4, 4, 9000)])
+    whole = dubins_distance(q[0], q, 0.8)  # above the size where batches are split
+    parts = [dubins_distance(q[0], q[i : i + 3000], 0.8) for i in range(0, 9000, 3000)]
+    np.testing.assert_array_equal(whole, np.concatenate(parts))
+
+
 def test_distance_to_itself_is_zero() -> None:
     rng = np.random.default_rng(4)
     q = np.column_stack([rng.uniform(-50, 50, (500, 2)), rng.uniform(-20, 20, 500)])

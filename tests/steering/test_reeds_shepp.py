@@ -159,6 +159,14 @@ def test_batch_matches_single_path() -> None:
         np.testing.assert_allclose(batch[::7], single, rtol=1e-12, atol=1e-12)
 
 
+def test_large_batches_split_across_threads_agree() -> None:
+    rng = np.random.default_rng(9)
+    q = np.column_stack([rng.uniform(-20, 20, (9000, 2)), rng.uniform(-4, 4, 9000)])
+    whole = reeds_shepp_distance(q[0], q, 1.3)  # above the size where batches are split
+    parts = [reeds_shepp_distance(q[0], q[i : i + 3000], 1.3) for i in range(0, 9000, 3000)]
+    np.testing.assert_array_equal(whole, np.concatenate(parts))
+
+
 def test_distance_to_itself_is_zero() -> None:
     rng = np.random.default_rng(3)
     q = np.column_stack([rng.uniform(-50, 50, (500, 2)), rng.uniform(-20, 20, 500)])

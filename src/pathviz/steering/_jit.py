@@ -8,7 +8,10 @@ in the start pose's frame, scaled so that the turning radius is 1.
 from __future__ import annotations
 
 import math
+import os
+import threading
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from typing import Any, TypeVar
 
 import numba
@@ -28,6 +31,9 @@ __all__ = [
     "as_pose",
     "as_poses",
     "check_radius",
+    "run_batch",
+    "THREADS",
+    "PARALLEL_MIN",
 ]
 
 F = TypeVar("F", bound=Callable[..., Any])
@@ -75,6 +81,46 @@ def local_goal(
     dx = x1 - x0
     dy = y1 - y0
     return (dx * c0 + dy * s0) * inv_r, (dy * c0 - dx * s0) * inv_r, th1 - th0
+
+
+THREADS = max(1, int(os.environ.get("PATHVIZ_STEERING_THREADS", min(2, os.cpu_count() or 1))))
+"""Threads used for large batches (environment variable ``PATHVIZ_STEERING_THREADS``)."""
+PARALLEL_MIN = 4096
+"""Batches with fewer goals run on the calling thread only."""
+_pools: dict[int, ThreadPoolExecutor] = {}
+_pools_lock = threading.Lock()
+
+Kernel = Callable[[NDArray[np.float64], NDArray[np.float64], float, NDArray[np.float64]], None]
+
+
+def _pool(workers: int) -> ThreadPoolExecutor:
+    with _pools_lock:
+        pool = _pools.get(workers)
+        if pool is None:
+            pool = _pools[workers] = ThreadPoolExecutor(workers, thread_name_prefix="steering")
+        return pool
+
+
+def run_batch(kernel: Kernel, q0: NDArray[np.float64], q: NDArray[np.float64], radius: float,
+              threads: int | None = None) -> NDArray[np.float64]:
+    """``kernel(q0, q, radius, out)`` over goals ``q``, split into chunks on ``threads`` threads.
+
+    The kernels release the GIL, so the chunks run in parallel; the calling thread takes one.
+    """
+    n = q.shape[0]
+    out = np.empty(n)
+    k = THREADS if threads is None else max(1, threads)
+    if k == 1 or n < PARALLEL_MIN:
+        kernel(q0, q, radius, out)
+        return out
+    cuts = [n * i // k for i in range(k + 1)]
+    pool = _pool(k - 1)
+    jobs = [pool.submit(kernel, q0, q[a:b], radius, out[a:b])
+            for a, b in zip(cuts[1:-1], cuts[2:], strict=True)]
+    kernel(q0, q[: cuts[1]], radius, out[: cuts[1]])
+    for job in jobs:
+        job.result()
+    return out
 
 
 def as_pose(q: ArrayLike) -> NDArray[np.float64]:

@@ -27,7 +27,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from pathviz.steering._dubins_words import WORDS, dubins_batch, dubins_solve
-from pathviz.steering._jit import TWO_PI, as_pose, as_poses, check_radius, local_goal
+from pathviz.steering._jit import TWO_PI, as_pose, as_poses, check_radius, local_goal, run_batch
 from pathviz.steering.base import Kind, LocalPath, Segment, arc, straight
 
 __all__ = ["dubins_path", "dubins_distance", "dubins_lower_bound"]
@@ -108,9 +108,7 @@ def dubins_distance(q0: ArrayLike, Q: ArrayLike, radius: float) -> NDArray[np.fl
     r = check_radius(radius)
     start = as_pose(q0)
     goals = as_poses(Q)
-    out = np.empty(goals.shape[0])
-    dubins_batch(start, goals, r, out)
-    return out
+    return run_batch(dubins_batch, start, goals, r)
 
 
 def dubins_lower_bound(q0: ArrayLike, Q: ArrayLike, radius: float) -> NDArray[np.float64]:

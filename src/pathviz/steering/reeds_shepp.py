@@ -34,7 +34,15 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from pathviz.steering._jit import HALF_PI, TWO_PI, as_pose, as_poses, check_radius, local_goal
+from pathviz.steering._jit import (
+    HALF_PI,
+    TWO_PI,
+    as_pose,
+    as_poses,
+    check_radius,
+    local_goal,
+    run_batch,
+)
 from pathviz.steering._rs_words import PATTERNS, SIGNS, rs_batch, rs_solve
 from pathviz.steering.base import Kind, LocalPath, Segment, arc, straight
 from pathviz.steering.dubins import dubins_lower_bound
@@ -131,9 +139,7 @@ def reeds_shepp_distance(q0: ArrayLike, Q: ArrayLike, radius: float) -> NDArray[
     r = check_radius(radius)
     start = as_pose(q0)
     goals = as_poses(Q)
-    out = np.empty(goals.shape[0])
-    rs_batch(start, goals, r, out)
-    return out
+    return run_batch(rs_batch, start, goals, r)
 
 
 def reeds_shepp_lower_bound(q0: ArrayLike, Q: ArrayLike, radius: float) -> NDArray[np.float64]:
