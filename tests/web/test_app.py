@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import json
 import os
 import subprocess
 import sys
+import time
 
 import httpx
 import pytest
@@ -70,11 +72,46 @@ def test_serve_writes_the_url_and_answers(tmp_path):
                 r = httpx.get(url + "api/planners", timeout=2)
                 break
             except httpx.ConnectError:
-                import time
-
                 time.sleep(0.05)
         assert r.status_code == 200 and any(p["name"] == "rrt" for p in r.json())
         assert (tmp_path / "s.db").exists()
+    finally:
+        proc.terminate()
+        proc.wait(10)
+
+
+def test_a_real_server_frees_a_disconnected_clients_run_at_once(tmp_path):
+    """Under uvicorn: closing the socket ends the run, so the client's only slot is free again."""
+    from websockets.sync.client import connect
+
+    code = f"from pathviz.web.app import serve; serve(port=0, db={str(tmp_path / 's.db')!r})"
+    env = {**os.environ, "PATHVIZ_MAX_RUNS_PER_CLIENT": "1"}
+    proc = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE,
+                            stderr=subprocess.DEVNULL, text=True, env=env)
+    try:
+        url = proc.stdout.readline().split(" at ", 1)[1].strip().replace("http", "ws") + "ws/plan"
+        scene = {"bounds": [0, 0, 20, 20], "robot": {"model": "holonomic", "footprint": [
+            [0.3, 0], [0, 0.3], [-0.3, 0], [0, -0.3]]}, "start": [2, 2, 0], "goal": [18, 18, 0],
+            "obstacles": [[[15, 15], [20, 15], [20, 16], [15, 16]],
+                          [[15, 15], [16, 15], [16, 20], [15, 20]]]}
+        plan = json.dumps({"type": "plan", "scenario": scene, "planner": "rrt",
+                           "params": {"max_nodes": 50_000, "time_limit": 30}})
+        base = url.replace("ws", "http", 1).removesuffix("ws/plan")
+        for _ in range(100):
+            try:
+                httpx.get(base + "api/planners", timeout=2)
+                break
+            except httpx.ConnectError:
+                time.sleep(0.05)
+        with connect(url) as first, connect(url) as second:
+            first.send(plan)
+            assert json.loads(first.recv(5))["type"] == "started"
+            second.send(plan)
+            assert json.loads(second.recv(5))["code"] == 429  # the one slot is taken
+            first.close()
+            time.sleep(0.5)
+            second.send(plan)
+            assert json.loads(second.recv(5))["type"] == "started"
     finally:
         proc.terminate()
         proc.wait(10)
