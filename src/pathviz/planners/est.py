@@ -15,10 +15,9 @@ import numpy as np
 from pathviz.events import NodeExpanded, SampleDrawn, TreeId, TreesConnected
 from pathviz.params import Param
 from pathviz.planners.base import COMMON_PARAMS, RANGE, Extend, Planner, Solve, add_root, tree_for
-from pathviz.planners.tree import Tree
+from pathviz.planners.tree import Tree, join
 from pathviz.problem import Problem, Termination
 from pathviz.space import PlanningSpace
-from pathviz.steering.base import LocalPath
 
 __all__ = ["EST"]
 
@@ -108,9 +107,5 @@ class EST(Planner):
         s, g = (t, trees[1 - k]) if t.forward else (trees[1 - k], t)
         si, gi = (new, target) if t.forward else (target, new)
         yield TreesConnected(si, gi, path)
-        return _joined(s, si, g, gi, path)
-
-
-def _joined(s: Tree, si: int, g: Tree, gi: int, bridge: LocalPath) -> list[LocalPath]:
-    return s.paths_from_root(si) + [bridge] + g.paths_to_root(gi)
+        return join(s, si, g, gi, path)
 

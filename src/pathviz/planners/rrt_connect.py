@@ -9,10 +9,9 @@ from __future__ import annotations
 
 from pathviz.events import SampleDrawn, TreeId, TreesConnected
 from pathviz.planners.base import COMMON_PARAMS, RANGE, Extend, Planner, Solve, add_root, tree_for
-from pathviz.planners.tree import Tree
+from pathviz.planners.tree import Tree, join
 from pathviz.problem import Problem, Termination
 from pathviz.space import PlanningSpace
-from pathviz.steering.base import LocalPath
 
 __all__ = ["RRTConnect"]
 
@@ -57,13 +56,8 @@ class RRTConnect(Planner):
                 s, g = (tree, other) if tree.forward else (other, tree)
                 si, gi = (near, target) if tree.forward else (target, near)
                 yield TreesConnected(si, gi, path)
-                return self._join(s, si, g, gi, path)
+                return join(s, si, g, gi, path)
             result, _ = yield from self.extend(space, tree, q, near=near)
             if result is not Extend.ADVANCED:
                 return None
         return None
-
-    @staticmethod
-    def _join(start: Tree, si: int, goal: Tree, gi: int, bridge: LocalPath) -> list[LocalPath]:
-        return start.paths_from_root(si) + [bridge] + goal.paths_to_root(gi)
-

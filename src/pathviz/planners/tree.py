@@ -10,7 +10,7 @@ from pathviz.neighbors import LinearNeighbors
 from pathviz.space import PlanningSpace
 from pathviz.steering.base import LocalPath
 
-__all__ = ["Tree"]
+__all__ = ["Tree", "join"]
 
 
 class Tree:
@@ -63,3 +63,8 @@ class Tree:
     def paths_to_root(self, i: int) -> list[LocalPath]:
         """Local paths from node ``i`` to the root (GOAL tree), in driving order."""
         return [p for p in (self.paths[j] for j in self.backtrace(i)[::-1][:-1]) if p is not None]
+
+
+def join(start: Tree, si: int, goal: Tree, gi: int, bridge: LocalPath) -> list[LocalPath]:
+    """The whole path: start root -> node ``si``, the ``bridge``, node ``gi`` -> goal root."""
+    return start.paths_from_root(si) + [bridge] + goal.paths_to_root(gi)
