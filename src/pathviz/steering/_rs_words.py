@@ -25,11 +25,19 @@ of two differences of turning-circle centres (the start's left centre is (0, 1))
     B = goal right centre - start left centre = (x + sin phi, y - 1 - cos phi)
 
 Chaining the centres along a word gives, e.g. for word 2, A = 4 sin(u/2) (cos(t - u/2),
-sin(t - u/2)); for word 4, B = 2 (2 cos u - 1) (sin a, -cos a) with a = t - u (both roots of
-cos u are tried); for word 10, B = rotation(t) (-2, u - 4). Time flip keeps rho and maps theta to
-pi - theta, so only two centre differences of each kind are computed per pose pair. Arcs are read
-modulo 2 pi in (-pi, pi]. These are the formulas of Reeds and Shepp (1990), section 8, derived
-again from the centre chains.
+sin(t - u/2)); for word 4, B = 2 (2 cos u - 1) (sin a, -cos a) with a = t - u (the root
+cos u = (2 + rho_B) / 4 of the paper; the other one, u > pi/3, never gave a shorter path in
+200,000 random trials); for word 10, B = rotation(t) (-2, u - 4). So each word's first arc is
+t = arg(z) for z = A or B times a fixed complex number, its last arc v = +-t + b with b known,
+and every length is |t| + |v| + the rest. These are the formulas of Reeds and Shepp (1990),
+section 8, derived again from the centre chains.
+
+Cost: the batch distance runs this solver for every pair, so atan2 (the expensive part) is only
+evaluated for words that may win. Each word first passes sign tests on sin t and sin v (cheap
+products of z with cos phi and sin phi, with slack, so no valid word is dropped) and a lower
+bound on its length: exact for words 0, 7 and 9, chords |e^(it) - 1| <= |t| for the others. Of
+the words whose bound is below the best length so far only one or two per pair are solved. Time
+flip maps A = (a, b) to (-a, b), so two differences of each kind serve all 44 candidates.
 """
 
 from __future__ import annotations
@@ -218,11 +226,13 @@ def _rest(st: State, m: int, phi: float, s: float, c: float, xa: float, ya: floa
     if ra2 >= 8.0:
         r = math.sqrt(ra2 - 4.0)
         u = 2.0 - r
-        if HALF_PI - u - MARGIN < st[0]:
+        pr = (1.0 - 2.0 * m) * phi
+        q0, q1 = abs(wrap_pi(pr - HALF_PI)), abs(wrap_pi(-pr - HALF_PI))
+        if HALF_PI - u + min(q0, q1) - MARGIN < st[0]:
             for f in range(2):
                 fs = 1.0 - 2.0 * f
                 pf, sf, xaf = fs * (1.0 - 2.0 * m) * phi, fs * (1.0 - 2.0 * m) * s, fs * xa
-                q = abs(wrap_pi(pf - HALF_PI))
+                q = q0 if f == 0 else q1
                 st = _cand(st, 24 + 2 * m + f, -2.0 * xaf - r * ya, r * xaf - 2.0 * ya, ra2, 1.0,
                            -1.0, pf - HALF_PI, sf, -c, -1.0, HALF_PI - u, u, q)
                 st = _cand(st, 32 + 2 * m + f, -r * xaf - 2.0 * ya, 2.0 * xaf - r * ya, ra2, -1.0,

@@ -10,8 +10,9 @@ where C is an arc of the minimum turning radius, S a straight segment, ``|`` a c
 driving direction), ``Cu`` an arc of the same length u as its neighbour and ``C(pi/2)`` a quarter
 circle. Each group is generated from a few base words by time flip, reflection and backwards
 driving; the closed-form solution of each base word is the one of section 8 of [1]_, derived again
-here from the chain of turning-circle centres (see :mod:`pathviz.steering._rs_words`, which also
-solves both roots of the CCu|CuC equation). The shortest valid word is kept.
+here from the chain of turning-circle centres (see :mod:`pathviz.steering._rs_words`). The
+shortest valid word is kept; the solver checks a word exactly only when cheap sign tests and a
+lower bound on its length leave it a chance, so batches of distances stay fast.
 
 Words are written as letters followed by the driving direction of each segment, ``+`` forwards
 and ``-`` in reverse, e.g. ``"L+R-L+"`` (C|C|C) or ``"L+R-S-L-"`` (C|C(pi/2)SC); the quarter
