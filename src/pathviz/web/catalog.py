@@ -27,18 +27,22 @@ _UNITS = {"turning_radius": "m", "hitch_offset": "m", "hitch_length": "m",
           "max_hitch_angle": "rad"}
 
 
+def _num(v: Any) -> float:
+    return float(v)
+
+
 def _field(name: str, f: PydanticField) -> FieldInfo:
     unit = _UNITS.get(name.split(".")[-1], "")
     info = FieldInfo(name=name, type="number", required=True, unit=unit)
     for m in f.metadata:
         if isinstance(m, Gt):
-            info.min, info.exclusive_min = float(m.gt), True
+            info.min, info.exclusive_min = _num(m.gt), True
         elif isinstance(m, Ge):
-            info.min = float(m.ge)
+            info.min = _num(m.ge)
         elif isinstance(m, Lt):
-            info.max, info.exclusive_max = float(m.lt), True
+            info.max, info.exclusive_max = _num(m.lt), True
         elif isinstance(m, Le):
-            info.max = float(m.le)
+            info.max = _num(m.le)
     return info
 
 
@@ -75,7 +79,8 @@ def example_json(name: str) -> dict[str, Any] | None:
     if name not in example_names():
         return None
     text = (resources.files("pathviz") / "examples" / f"{name}.json").read_text(encoding="utf-8")
-    return json.loads(text)
+    data: dict[str, Any] = json.loads(text)
+    return data
 
 
 @cache

@@ -17,19 +17,23 @@ __all__ = ["SettingsDep", "StoreDep", "TemplatesDep", "LimiterDep", "ClientDep",
 
 
 def get_store(conn: HTTPConnection) -> ScenarioStore:
-    return conn.app.state.store
+    store: ScenarioStore = conn.app.state.store
+    return store
 
 
 def get_templates(conn: HTTPConnection) -> Jinja2Templates:
-    return conn.app.state.templates
+    templates: Jinja2Templates = conn.app.state.templates
+    return templates
 
 
 def get_limiter(conn: HTTPConnection) -> RunLimiter:
-    return conn.app.state.limiter
+    limiter: RunLimiter = conn.app.state.limiter
+    return limiter
 
 
 def get_gate(conn: HTTPConnection) -> ComputeGate:
-    return conn.app.state.gate
+    gate: ComputeGate = conn.app.state.gate
+    return gate
 
 
 def get_client(conn: HTTPConnection) -> str:

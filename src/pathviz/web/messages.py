@@ -9,26 +9,27 @@ from pydantic import Field, ValidationError
 
 from pathviz.web.schemas import PlanSettings, Strict
 
-__all__ = ["PlanMessage", "StepMessage", "SpeedMessage", "Control", "MESSAGES", "BadMessage",
-           "parse_message"]
+__all__ = ["PlanMessage", "StepMessage", "SpeedMessage", "Control", "ClientMessage", "MESSAGES",
+           "BadMessage", "parse_message"]
 
 Speed = float | None
 
 
 class PlanMessage(PlanSettings):
     type: Literal["plan"]
-    speed: Speed = Field(None, gt=0, description="Events per second; null: as fast as possible")
-    paused: bool = Field(False, description="Start paused (then step or resume)")
+    speed: Speed = Field(default=None, gt=0,
+                         description="Events per second; null: as fast as possible")
+    paused: bool = Field(default=False, description="Start paused (then step or resume)")
 
 
 class StepMessage(Strict):
     type: Literal["step"]
-    count: int = Field(1, ge=1, le=1_000_000, description="Events to deliver before pausing")
+    count: int = Field(default=1, ge=1, le=1_000_000, description="Events to send, then pause")
 
 
 class SpeedMessage(Strict):
     type: Literal["speed"]
-    events_per_second: Speed = Field(None, gt=0)
+    events_per_second: Speed = Field(default=None, gt=0)
 
 
 class Control(Strict):
@@ -37,7 +38,9 @@ class Control(Strict):
     type: Literal["pause", "resume", "cancel", "ping"]
 
 
-MESSAGES: dict[str, type[Strict]] = {
+ClientMessage = PlanMessage | StepMessage | SpeedMessage | Control
+
+MESSAGES: dict[str, type[ClientMessage]] = {
     "plan": PlanMessage, "step": StepMessage, "speed": SpeedMessage,
     **{name: Control for name in ("pause", "resume", "cancel", "ping")},
 }
@@ -51,7 +54,7 @@ class BadMessage(Exception):
         self.message, self.code, self.loc = message, code, loc or []
 
 
-def parse_message(text: str) -> Strict:
+def parse_message(text: str) -> ClientMessage:
     """Decode and check one message; raises :class:`BadMessage`.
 
     >>> parse_message('{"type": "step", "count": 3}').count

@@ -53,14 +53,15 @@ class PlanSettings(Strict):
     """A scenario and how to plan it."""
 
     scenario: dict[str, Any] = SCENARIO_FIELD
-    planner: str = Field("rrt-connect", description="A name from GET /api/planners")
+    planner: str = Field(default="rrt-connect", description="A name from GET /api/planners")
     params: dict[str, Any] = Field(default_factory=dict,
                                    description="Planner parameters; defaults for those left out")
-    seed: int = Field(0, ge=0, le=SEED_MAX, description="Random seed: same seed, same run")
+    seed: int = Field(default=0, ge=0, le=SEED_MAX,
+                      description="Random seed: same seed, same run")
 
 
 class PlanRequest(PlanSettings):
-    include_tree: bool = Field(False, description="Also return every event of the run")
+    include_tree: bool = Field(default=False, description="Also return every event of the run")
 
 
 class SaveRequest(PlanSettings):
@@ -86,7 +87,8 @@ class PlanResponse(BaseModel):
     reason: str
     stats: dict[str, Any]
     solution: Solution | None
-    tree: list[dict[str, Any]] | None = Field(None, description="All events, if include_tree")
+    tree: list[dict[str, Any]] | None = Field(
+        default=None, description="All events, if include_tree")
 
 
 class ErrorItem(BaseModel):
@@ -109,7 +111,8 @@ class ValidateResponse(BaseModel):
         default_factory=list, description="Obstacles grown by the robot's radius")
     bounding_boxes: list[list[float]] = Field(
         default_factory=list, description="xmin, ymin, xmax, ymax of each obstacle")
-    robot_radius: float | None = Field(None, description="Circumscribed radius of the footprint")
+    robot_radius: float | None = Field(
+        default=None, description="Circumscribed radius of the footprint")
 
 
 class FieldInfo(BaseModel):

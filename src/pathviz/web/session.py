@@ -7,12 +7,20 @@ import logging
 from typing import Any
 
 from starlette.concurrency import run_in_threadpool
+from starlette.types import Message
 from starlette.websockets import WebSocket, WebSocketDisconnect
 
 from pathviz.scenario import ScenarioError
 from pathviz.web.gate import ComputeGate
 from pathviz.web.limits import RunLimiter, TooManyRuns
-from pathviz.web.messages import BadMessage, PlanMessage, SpeedMessage, StepMessage, parse_message
+from pathviz.web.messages import (
+    BadMessage,
+    Control,
+    PlanMessage,
+    SpeedMessage,
+    StepMessage,
+    parse_message,
+)
 from pathviz.web.planning import InputError, prepare
 from pathviz.web.playback import StreamRun
 from pathviz.web.runner import EventPump, encode
@@ -64,12 +72,12 @@ class StreamSession:
             exc = InputError.from_scenario(exc)
         if isinstance(exc, InputError):
             first = exc.errors[0] if exc.errors else {"loc": [], "msg": str(exc)}
-            await self.error(str(exc), exc.status, first["loc"], run, exc.errors)
+            await self.error(str(exc), exc.status, list(first["loc"]), run, exc.errors)
         else:
             log.exception("run %s failed", run, exc_info=exc)
             await self.error(f"internal error: {type(exc).__name__}: {exc}", 500, run=run)
 
-    async def _handle(self, raw: dict[str, Any]) -> None:
+    async def _handle(self, raw: Message) -> None:
         text = raw.get("text")
         if text is None:
             try:
@@ -116,7 +124,7 @@ class StreamSession:
                              s, self.report, speed=msg.speed, paused=msg.paused)
         self.run.start()
 
-    async def _control(self, msg: Any) -> None:
+    async def _control(self, msg: StepMessage | SpeedMessage | Control) -> None:
         run = self.run
         if run is None:
             await self.error(f"no run to {msg.type}: send a plan first", 400, ["type"])

@@ -27,27 +27,28 @@ class Settings(BaseSettings):
 
     model_config = SettingsConfigDict(env_prefix="PATHVIZ_", extra="ignore")
 
-    db_path: Path | None = Field(None, description="SQLite file for saved scenarios")
-    static_dir: Path | None = Field(None, description="Folder served at /static")
-    templates_dir: Path | None = Field(None, description="Folder of jinja2 templates")
+    db_path: Path | None = Field(default=None, description="SQLite file of saved scenarios")
+    static_dir: Path | None = Field(default=None, description="Folder served at /static")
+    templates_dir: Path | None = Field(default=None, description="Folder of jinja2 templates")
 
-    max_body_bytes: int = Field(1 << 20, gt=0, description="Largest request body or WS message")
-    max_run_nodes: int = Field(50_000, gt=1, description="Node budget cap of one run")
-    max_run_iterations: int = Field(2_000_000, gt=0, description="Iteration budget cap of one run")
-    max_run_seconds: float = Field(30.0, gt=0, description="Time budget cap of one run, seconds")
-    max_runs: int = Field(32, gt=0, description="Runs (REST and WebSocket) at once per server")
-    max_runs_per_client: int = Field(4, gt=0, description="Runs at once per client address")
-    request_timeout_s: float = Field(10.0, gt=0, description="Bound on a REST request's work")
+    # limits
+    max_body_bytes: int = Field(default=1 << 20, gt=0, description="Largest body or WS message")
+    max_run_nodes: int = Field(default=50_000, gt=1, description="Node budget cap of a run")
+    max_run_iterations: int = Field(default=2_000_000, gt=0, description="Iteration cap of a run")
+    max_run_seconds: float = Field(default=30.0, gt=0, description="Time budget cap of a run, s")
+    max_runs: int = Field(default=32, gt=0, description="Runs at once on this server")
+    max_runs_per_client: int = Field(default=4, gt=0, description="Runs at once per client address")
+    request_timeout_s: float = Field(default=10.0, gt=0, description="Bound on a REST request, s")
 
-    frame_interval_s: float = Field(0.016, ge=0, description="At most one events frame per this")
-    max_events_per_frame: int = Field(2000, gt=0, description="Events in one frame at most")
-    chunk_events: int = Field(256, gt=0, description="Events the worker hands over at once")
-    queue_chunks: int = Field(4, gt=0, description="Chunks waiting between worker and sender")
-    cancel_grace_s: float = Field(2.0, gt=0, description="Wait for a cancelled worker at most")
-    ws_compression: bool = Field(
-        False, description="Offer permessage-deflate on WebSockets (costs server CPU per frame)")
-    compute_slots: int = Field(2, gt=0, description="Planner threads computing at once")
-    compute_slice_s: float = Field(0.008, gt=0, description="Planning slice between turns")
+    # streaming
+    frame_interval_s: float = Field(default=0.016, ge=0, description="Least time between frames")
+    max_events_per_frame: int = Field(default=2000, gt=0, description="Most events in a frame")
+    chunk_events: int = Field(default=256, gt=0, description="Events handed over at once")
+    queue_chunks: int = Field(default=4, gt=0, description="Chunks queued per run at most")
+    cancel_grace_s: float = Field(default=2.0, gt=0, description="Wait for a cancelled run, s")
+    ws_compression: bool = Field(default=False, description="Offer permessage-deflate (CPU cost)")
+    compute_slots: int = Field(default=2, gt=0, description="Planner threads computing at once")
+    compute_slice_s: float = Field(default=0.008, gt=0, description="Planning slice per turn, s")
 
     def resolved_db_path(self) -> Path:
         return self.db_path if self.db_path is not None else default_db_path()
@@ -55,4 +56,5 @@ class Settings(BaseSettings):
 
 def get_settings(conn: HTTPConnection) -> Settings:
     """The settings of the app serving ``conn`` (override with ``app.dependency_overrides``)."""
-    return conn.app.state.settings
+    settings: Settings = conn.app.state.settings
+    return settings
