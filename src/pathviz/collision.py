@@ -16,12 +16,21 @@ Broad phase, cheapest first:
    near each remaining footprint, and the exact polygon intersection test runs only on those pairs.
 
 A footprint that touches an obstacle (shares a boundary point) is in collision.
+
+For the usual robot, one rigid polygon footprint, the same pipeline also runs compiled
+(:mod:`pathviz._collide`): one call per batch walks the poses in order, takes the same broad-phase
+decisions, and replaces GEOS by exact segment and point-in-polygon tests over obstacles listed per
+bucket of a coarse grid. Near-degenerate poses whose orientation tests are too close to call go to
+the shapely path, so both give the same answers. ``compiled=False`` (or ``COMPILED = False``, or
+the environment variable ``PATHVIZ_COMPILED=0``) keeps the numpy and shapely path only.
 """
 
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import shapely
@@ -34,6 +43,32 @@ __all__ = ["CollisionChecker", "Collision", "BOUNDS"]
 
 BOUNDS = -1  # obstacle index reported when a footprint leaves the bounds
 _SOME = -3  # certainly collides (decided by the grid); the obstacle is found on demand
+_FREE = -2
+_UNSURE = -4  # from the compiled kernel: decide this pose with shapely
+
+COMPILED = os.environ.get("PATHVIZ_COMPILED", "1").strip().lower() not in ("0", "false", "no", "off")
+"""Default for ``CollisionChecker(compiled=None)``: use the compiled kernel where it applies."""
+
+
+def _rigid_footprint(place: Any) -> NDArray[np.float64] | None:
+    """The one body-frame footprint ``place`` transforms rigidly, or None if that is not known.
+
+    Only the stock :meth:`RobotModel.place` of a model with a single footprint qualifies.
+    """
+    from pathviz.models.base import RobotModel
+
+    model = getattr(place, "__self__", None)
+    if not isinstance(model, RobotModel) or getattr(place, "__func__", None) is not RobotModel.place:
+        return None
+    fps = model.footprints
+    if len(fps) != 1:
+        return None
+    fp = np.array(fps[0], dtype=np.float64)
+    if fp.ndim != 2 or fp.shape[0] < 3 or fp.shape[1] != 2 or not np.isfinite(fp).all():
+        return None
+    if not shapely.Polygon(fp).is_valid:
+        return None
+    return np.ascontiguousarray(fp)
 
 
 @dataclass(frozen=True, slots=True)
@@ -58,7 +93,8 @@ class CollisionChecker:
     """
 
     def __init__(self, bounds, obstacles, place, rho: float, cell: float | None = None,
-                 inner: float = 0.0, cover: Cover | None = None) -> None:
+                 inner: float = 0.0, cover: Cover | None = None,
+                 compiled: bool | None = None) -> None:
         self.bounds = np.asarray(bounds, dtype=np.float64)
         self.obstacles = [np.asarray(o, dtype=np.float64) for o in obstacles]
         self.place = place
@@ -71,6 +107,60 @@ class CollisionChecker:
             shapely.prepare(self.geoms)
         self.tree = shapely.STRtree(self.geoms)
         self._build_grid(cell)
+        self._kargs: tuple | None = None
+        if COMPILED if compiled is None else compiled:
+            self._build_kernel_data()
+
+    @property
+    def compiled(self) -> bool:
+        """Whether batches go through the compiled kernel."""
+        return self._kargs is not None
+
+    def _build_kernel_data(self) -> None:
+        """Flat arrays for :func:`pathviz._collide.first_hit`; leaves the kernel off if unusual."""
+        foot = _rigid_footprint(self.place)
+        if foot is None or not np.isfinite(self.bounds).all():
+            return
+        if any(not g.is_valid or not g.exterior.is_simple for g in self.geoms):
+            return
+        rings = [np.asarray(shapely.get_coordinates(g.exterior))[:-1] for g in self.geoms]
+        ostart = np.zeros(len(rings) + 1, dtype=np.int64)
+        ostart[1:] = np.cumsum([len(r) for r in rings])
+        verts = np.concatenate(rings) if rings else np.zeros((0, 2))
+        obox = (np.ascontiguousarray(shapely.bounds(self.geoms), dtype=np.float64)
+                if rings else np.zeros((0, 4)))
+        # Obstacles per bucket of a coarse grid: every obstacle whose bounding box comes within
+        # rho (plus slack for rounding) of the bucket, so it holds all a footprint whose reference
+        # point is in the bucket can touch. Lists are ascending (lowest index reported first).
+        xmin, ymin, xmax, ymax = (float(v) for v in self.bounds)
+        extent = max(xmax - xmin, ymax - ymin, 1e-9)
+        bsize = max(extent / 128.0, self.rho / 2.0, self.cell)
+        nbx = max(1, math.ceil((xmax - xmin) / bsize))
+        nby = max(1, math.ceil((ymax - ymin) / bsize))
+        pad = self.rho * (1 + 1e-9) + 1e-9 * (1.0 + extent + abs(xmin) + abs(ymin))
+        ids, owners = [], []
+        for k, (x0, y0, x1, y1) in enumerate(obox):
+            i0 = min(max(math.floor((x0 - pad - xmin) / bsize) - 1, 0), nbx - 1)
+            i1 = min(max(math.floor((x1 + pad - xmin) / bsize) + 1, 0), nbx - 1)
+            j0 = min(max(math.floor((y0 - pad - ymin) / bsize) - 1, 0), nby - 1)
+            j1 = min(max(math.floor((y1 + pad - ymin) / bsize) + 1, 0), nby - 1)
+            ii, jj = np.meshgrid(np.arange(i0, i1 + 1), np.arange(j0, j1 + 1), indexing="ij")
+            ids.append((ii * nby + jj).ravel())
+            owners.append(np.full(ii.size, k))
+        bid = np.concatenate(ids) if ids else np.zeros(0, dtype=np.int64)
+        bobs = np.concatenate(owners) if owners else np.zeros(0, dtype=np.int64)
+        order = np.lexsort((bobs, bid))
+        bid, bobs = bid[order].astype(np.int64), np.ascontiguousarray(bobs[order], dtype=np.int64)
+        bptr = np.zeros(nbx * nby + 1, dtype=np.int64)
+        bptr[1:] = np.cumsum(np.bincount(bid, minlength=nbx * nby))
+        self._kargs = (
+            foot, np.ascontiguousarray(self._disc_points, dtype=np.float64), float(self.rho),
+            np.ascontiguousarray(self.bounds), float(self.cell), self.safe, self.doomed,
+            obox, ostart, np.ascontiguousarray(verts[:, 0]), np.ascontiguousarray(verts[:, 1]),
+            np.array([xmin, ymin, bsize]), int(nbx), int(nby), bptr, bobs,
+            np.arange(len(rings), dtype=np.int64),
+        )
+        self._no_out = np.zeros(0, dtype=np.int64)
 
     def _build_grid(self, cell: float | None) -> None:
         xmin, ymin, xmax, ymax = self.bounds
@@ -104,13 +194,29 @@ class CollisionChecker:
                 self.doomed = shapely.intersects_xy(core, gx.ravel(), gy.ravel()).reshape(nx, ny)
 
     def _hits(self, poses: NDArray[np.float64]) -> NDArray[np.int64]:
-        """Per pose: -2 free, -1 outside the bounds, -3 colliding, else the obstacle touched.
+        """Per pose: -2 free, -1 outside the bounds, -3 colliding, else the obstacle touched."""
+        n = poses.shape[0]
+        if self._kargs is None or poses.ndim != 2 or poses.shape[1] < 3:
+            return self._shapely_hits(poses)
+        from pathviz._collide import first_hit
+
+        self.checks += n
+        poses = np.ascontiguousarray(poses, dtype=np.float64)
+        out = np.empty(n, dtype=np.int64)
+        first_hit(poses, np.cos(poses[:, 2]), np.sin(poses[:, 2]), 0, False, out, *self._kargs)
+        for i in np.flatnonzero(out == _UNSURE):
+            out[i] = self._shapely_hits(poses[i : i + 1], count=False)[0]
+        return out
+
+    def _shapely_hits(self, poses: NDArray[np.float64], count: bool = True) -> NDArray[np.int64]:
+        """:meth:`_hits` with numpy and shapely.
 
         Footprint outlines are computed only for the poses that the reference point alone cannot
         decide: near the bounds' edge, or in the grid's band around obstacles.
         """
         n = poses.shape[0]
-        self.checks += n
+        if count:
+            self.checks += n
         hit = np.full(n, -2, dtype=np.int64)
         xmin, ymin, xmax, ymax = self.bounds
         x, y, r = poses[:, 0], poses[:, 1], self.rho
@@ -172,18 +278,47 @@ class CollisionChecker:
         return self._hits(np.atleast_2d(poses)) == -2
 
     def first_collision(self, poses: NDArray[np.float64]) -> Collision | None:
-        """The first pose along a sampled motion that collides, or None when all are free."""
-        hits = self._hits(np.atleast_2d(poses))
+        """The first pose along a sampled motion that collides, or None when all are free.
+
+        The compiled kernel stops at that pose, and ``checks`` counts the poses it examined.
+        """
+        poses = np.atleast_2d(poses)
+        if self._kargs is not None and poses.ndim == 2 and poses.shape[1] >= 3:
+            return self._first_compiled(np.ascontiguousarray(poses, dtype=np.float64))
+        hits = self._hits(poses)
         bad = np.flatnonzero(hits != -2)
         if bad.size == 0:
             return None
         i = int(bad[0])
         obstacle = int(hits[i])
         if obstacle == _SOME:  # decided by the grid: name the obstacle exactly
-            polys = [shapely.Polygon(o[0]) for o in self.place(poses[i : i + 1])]
-            found = [int(j) for g in polys for j in self.tree.query(g, predicate="intersects")]
-            obstacle = min(found) if found else BOUNDS
+            obstacle = self._name_obstacle(poses, i)
         return Collision(i, obstacle)
+
+    def _first_compiled(self, poses: NDArray[np.float64]) -> Collision | None:
+        from pathviz._collide import first_hit
+
+        n = poses.shape[0]
+        cos, sin = np.cos(poses[:, 2]), np.sin(poses[:, 2])
+        begin = 0
+        while True:
+            i, code = first_hit(poses, cos, sin, begin, True, self._no_out, *self._kargs)
+            if code != _UNSURE:
+                break
+            code = int(self._shapely_hits(poses[i : i + 1], count=False)[0])
+            if code == _SOME:
+                code = self._name_obstacle(poses, i)
+            if code != _FREE:
+                break
+            begin = i + 1
+        self.checks += min(i + 1, n)
+        return None if code == _FREE else Collision(int(i), int(code))
+
+    def _name_obstacle(self, poses: NDArray[np.float64], i: int) -> int:
+        """The lowest-index obstacle that pose ``i`` touches (BOUNDS if none is found)."""
+        polys = [shapely.Polygon(o[0]) for o in self.place(poses[i : i + 1])]
+        found = [int(j) for g in polys for j in self.tree.query(g, predicate="intersects")]
+        return min(found) if found else BOUNDS
 
     def cspace_obstacles(self, radius: float | None = None) -> list[NDArray[np.float64]]:
         """Obstacles grown by a disc of ``radius`` (default the circumscribed radius), as outlines.

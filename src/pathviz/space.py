@@ -60,6 +60,11 @@ class PlanningSpace:
         """None when the whole motion is free, else the first collision found (index into samples)."""
         poses = path.sample(self.resolution, self.model.rho)
         self.last_motion = poses
+        if self.checker.compiled:
+            # The compiled check stops at the first colliding pose: that is the index reported,
+            # and a colliding motion costs only the poses up to it.
+            hit = self.checker.first_collision(poses[1:])
+            return None if hit is None else Collision(hit.index + 1, hit.obstacle)
         if len(poses) > 2 * _COARSE:
             # Every _COARSE-th pose first: a colliding motion is usually rejected for a fraction
             # of the work (OMPL checks in bisection order for the same reason).
