@@ -47,7 +47,7 @@ class Settings(BaseSettings):
     queue_chunks: int = Field(default=4, gt=0, description="Chunks queued per run at most")
     cancel_grace_s: float = Field(default=2.0, gt=0, description="Wait for a cancelled run, s")
     ws_compression: bool = Field(default=False, description="Offer permessage-deflate (CPU cost)")
-    compute_slots: int = Field(default=2, gt=0, description="Planner threads computing at once")
+    compute_slots: int = Field(default=1, gt=0, description="Planner threads computing at once")
     compute_slice_s: float = Field(default=0.008, gt=0, description="Planning slice per turn, s")
 
     def resolved_db_path(self) -> Path:
