@@ -26,6 +26,8 @@ from collections.abc import Callable
 
 import numpy as np
 
+__all__ = ["main"]
+
 N = 10_000
 RADIUS = 1.0
 
@@ -41,7 +43,7 @@ reeds_shepp_distance(q[0], q, 1.0); reeds_shepp_path(q[0], q[1], 1.0)
 t2 = time.perf_counter()
 dubins_distance(q[0], q, 1.0); dubins_path(q[0], q[1], 1.0)
 t3 = time.perf_counter()
-say(t1 - t, t2 - t1, t3 - t2)
+print(t1 - t, t2 - t1, t3 - t2)
 """
 
 
