@@ -69,9 +69,11 @@ class PRM(Planner):
     def __init__(self, values=None) -> None:  # type: ignore[no-untyped-def]
         super().__init__(values)
         self.roadmap: Roadmap | None = None
+        self._memo: dict[tuple[bytes, bool], dict[int, LocalPath | None]] = {}
 
     def solve(self, space: PlanningSpace, problem: Problem, term: Termination) -> Solve:
         self.roadmap = Roadmap(space)
+        self._memo.clear()
         return (yield from self.query(space, problem, term))
 
     def query(self, space: PlanningSpace, problem: Problem, term: Termination) -> Solve:
@@ -134,20 +136,14 @@ class PRM(Planner):
     def _search(self, space: PlanningSpace, problem: Problem, term: Termination) -> Solve:
         rm = self.roadmap
         assert rm is not None
-        starts: dict[int, LocalPath] = {}
-        goals: dict[int, LocalPath] = {}
         k = self.p["neighbors"]
-        for j in [int(v) for v in rm.nn.k_nearest(problem.start, k)[0]]:
-            path = space.steer(problem.start, rm.nn.poses[j])
-            if path is not None and space.check_motion(path) is None:
-                starts[j] = path
+        near_start = [int(v) for v in rm.nn.k_nearest(problem.start, k)[0]]
+        dist_to_goal = space.distance_to(rm.nn.active, problem.goal)
+        near_goal = [int(v) for v in np.argsort(dist_to_goal, kind="stable")[:k]]
+        starts = self._links(space, problem.start, near_start, outgoing=True)
         if not starts:
             return None
-        dist_to_goal = space.distance_to(rm.nn.active, problem.goal)
-        for j in np.argsort(dist_to_goal, kind="stable")[:k]:
-            path = space.steer(rm.nn.poses[j], problem.goal)
-            if path is not None and space.check_motion(path) is None:
-                goals[int(j)] = path
+        goals = self._links(space, problem.goal, near_goal, outgoing=False)
         if not goals:
             return None
         yield from ()
@@ -159,6 +155,23 @@ class PRM(Planner):
             paths.append(self._edge(space, rm, a, b))
         paths.append(goals[ids[-1]])
         return paths
+
+    def _links(self, space: PlanningSpace, q: NDArray[np.float64], nodes: list[int],
+               outgoing: bool) -> dict[int, LocalPath]:
+        """Free local paths between a query pose and roadmap nodes (from q, or into q).
+
+        Results are remembered, so a query repeated after the roadmap grew only steers to the
+        nodes it has not tried yet.
+        """
+        rm = self.roadmap
+        assert rm is not None
+        memo = self._memo.setdefault((q.tobytes(), outgoing), {})
+        for j in nodes:
+            if j not in memo:
+                a, b = (q, rm.nn.poses[j]) if outgoing else (rm.nn.poses[j], q)
+                path = space.steer(a, b)
+                memo[j] = path if path is not None and space.check_motion(path) is None else None
+        return {j: p for j, p in memo.items() if p is not None}
 
     @staticmethod
     def _edge(space: PlanningSpace, rm: Roadmap, a: int, b: int) -> LocalPath:
