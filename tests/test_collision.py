@@ -96,3 +96,222 @@ def test_cspace_obstacles_are_grown_by_the_radius():
     poly = shapely.Polygon(grown[0])
     assert poly.area == pytest.approx(4 + 8 * m.rho + np.pi * m.rho**2, rel=0.01)
     assert c.bounding_boxes().tolist() == [[4, 4, 6, 6]]
+
+
+# -- the compiled kernel ----------------------------------------------------------------------
+
+import math  # noqa: E402
+
+from hypothesis import assume, given  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+from pathviz import _collide  # noqa: E402
+from pathviz.models.holonomic import Holonomic  # noqa: E402
+from pathviz.scenario import example_names, load_example  # noqa: E402
+
+CAR = [[-0.8, -0.9], [3.2, -0.9], [3.2, 0.9], [-0.8, 0.9]]
+DISC16 = [[0.6 * math.cos(k * math.pi / 8), 0.6 * math.sin(k * math.pi / 8)] for k in range(16)]
+ELL = [[-0.5, -0.5], [1.5, -0.5], [1.5, 0.0], [0.0, 0.0], [0.0, 1.5], [-0.5, 1.5]]
+U_SHAPE = [[3, 3], [7, 3], [7, 7], [6, 7], [6, 4], [4, 4], [4, 7], [3, 7]]
+STAR = [[6.5 + (1.6 if k % 2 == 0 else 0.6) * math.cos(k * math.pi / 5),
+         2.5 + (1.6 if k % 2 == 0 else 0.6) * math.sin(k * math.pi / 5)] for k in range(10)]
+SCENES = {
+    "boxes": [box(1, 1, 3, 2), [[5, 5], [8, 5], [6.5, 8]], box(7, 1, 7.2, 4)],
+    "u_star": [U_SHAPE, STAR, box(1, 7.5, 2, 8.5)],
+    "u_inside": [U_SHAPE, box(4.6, 5.0, 5.4, 5.4), box(0, 0, 10, 0.3)],
+}
+FOOTPRINTS = {"car": CAR, "disc16": DISC16, "ell": ELL, "unit": UNIT}
+
+
+def reference_hits(bounds, obstacles, world):
+    """Brute force with shapely: -2 free, -1 out of bounds, else the lowest obstacle touched."""
+    polys = shapely.polygons(world)
+    inside = shapely.contains(shapely.box(*bounds), polys)
+    geoms = [shapely.Polygon(o) for o in obstacles]
+    out = np.where(inside, -2, -1)
+    for k in range(len(geoms) - 1, -1, -1):
+        out[inside & shapely.intersects(geoms[k], polys)] = k
+    return out
+
+
+def reference_first(bounds, obstacles, world):
+    hits = reference_hits(bounds, obstacles, world)
+    bad = np.flatnonzero(hits != -2)
+    return None if bad.size == 0 else (int(bad[0]), int(hits[bad[0]]))
+
+
+def pair(obstacles, footprint, bounds=(0, 0, 10, 10), cover=True):
+    m = Holonomic(np.array(footprint, dtype=float))
+    kw = {"cover": m.cover} if cover else {}
+    fast = CollisionChecker(bounds, obstacles, m.place, m.rho, compiled=True, **kw)
+    slow = CollisionChecker(bounds, obstacles, m.place, m.rho, compiled=False, **kw)
+    assert fast.compiled and not slow.compiled
+    return fast, slow, m
+
+
+def touching_poses(rng, n):
+    """Axis-aligned poses on a 0.1 m lattice: many exact edge, vertex and corner contacts."""
+    poses = np.zeros((n, 3))
+    poses[:, 0] = rng.integers(0, 101, n) / 10
+    poses[:, 1] = rng.integers(0, 101, n) / 10
+    poses[:, 2] = rng.choice([0.0, 0.0, math.pi / 2, math.pi], n)
+    return poses
+
+
+@pytest.mark.parametrize("fp_name", sorted(FOOTPRINTS))
+@pytest.mark.parametrize("scene_name", sorted(SCENES))
+@pytest.mark.parametrize("cover", [True, False])
+def test_compiled_agrees_with_brute_force(fp_name, scene_name, cover):
+    obstacles = SCENES[scene_name]
+    fast, slow, m = pair(obstacles, FOOTPRINTS[fp_name], cover=cover)
+    rng = np.random.default_rng(hash((fp_name, scene_name)) % 2**32)
+    poses = np.concatenate([m.sample_uniform(rng, fast.bounds, 4000), touching_poses(rng, 3000)])
+    want = reference_hits(fast.bounds, obstacles, m.place(poses)[0])
+    assert np.array_equal(fast.is_free(poses), want == -2)
+    assert np.array_equal(slow.is_free(poses), want == -2)
+    codes = fast._hits(poses)
+    assert np.array_equal(codes, slow._shapely_hits(poses))
+    named = codes >= -1
+    assert np.array_equal(codes[named], want[named])
+    assert fast.checks == 2 * len(poses)
+    for i in rng.choice(len(poses), 400, replace=False):   # single poses: the named obstacle
+        got = fast.first_collision(poses[i : i + 1])
+        ref = None if want[i] == -2 else (0, int(want[i]))
+        assert (None if got is None else (got.index, got.obstacle)) == ref
+
+
+def test_touching_and_containment_compiled():
+    c, _, _ = pair([box(6, 0, 7, 10)], UNIT, cover=False)
+    assert not free(c, 5.5, 5, 0) and free(c, 5.5 - 1e-6, 5, 0)      # edge on edge
+    c, _, _ = pair([box(6, 6, 7, 7)], UNIT, cover=False)
+    assert not free(c, 5.5, 5.5, 0) and free(c, 5.5 - 1e-9, 5.5, 0)  # vertex on vertex
+    c, _, _ = pair([[[6, 5], [7, 4], [7, 6]]], UNIT, cover=False)
+    assert not free(c, 5.5, 5, 0) and free(c, 5.5 - 1e-9, 5, 0)      # vertex on edge
+    c, _, _ = pair([box(2, 2, 8, 8)], UNIT)
+    assert not free(c, 5, 5, 0.3)                                     # inside the obstacle
+    c, _, _ = pair([box(4.9, 4.9, 5.1, 5.1)], CAR)
+    assert not free(c, 4, 5, 0.1)                                     # obstacle inside the car
+    c, _, _ = pair([U_SHAPE], UNIT)
+    assert free(c, 5, 5.5, 0.4) and not free(c, 5.4, 5.5, 0.4)        # in the U's cavity
+
+
+def test_near_degenerate_contact_is_decided_by_shapely():
+    """A vertex on a slanted edge: the orientation is too close to call in floating point."""
+    a, b = np.array([2.0, 1.0]), np.array([8.0, 3.2])
+    t = 0.37
+    p = a + t * (b - a)
+    assert _collide.orient(a[0], a[1], b[0], b[1], p[0], p[1]) in (0, 2)
+    tri = [a.tolist(), b.tolist(), [2.0, 6.0]]
+    fp = [[0.0, 0.0], [-0.5, -0.8], [0.4, -0.7]]
+    fast, slow, _ = pair([tri], fp, cover=False)
+    poses = np.array([[p[0], p[1], 0.0], [p[0], p[1] - 1e-9, 0.0], [p[0], p[1] + 1e-9, 0.0]])
+    codes = np.empty(3, dtype=np.int64)
+    _collide.first_hit(poses, np.cos(poses[:, 2]), np.sin(poses[:, 2]), 0, False, codes,
+                       *fast._kargs)
+    assert codes[0] == _collide.UNSURE           # the kernel hands this pose to shapely
+    assert fast.first_collision(poses) == slow.first_collision(poses)
+    assert np.array_equal(fast.is_free(poses), slow.is_free(poses))
+    want = reference_hits(fast.bounds, [tri], Holonomic(np.array(fp)).place(poses)[0])
+    assert np.array_equal(fast.is_free(poses), want == -2)
+
+
+def test_unusual_robots_keep_the_shapely_path():
+    m = Holonomic(np.array(UNIT, dtype=float))
+    assert not CollisionChecker((0, 0, 10, 10), [], lambda p: m.place(p), m.rho).compiled
+
+    class Two(Holonomic):
+        @property
+        def footprints(self):
+            return [self.footprint, self.footprint + 1.0]
+
+    t = Two(np.array(UNIT, dtype=float))
+    assert not CollisionChecker((0, 0, 10, 10), [], t.place, t.rho).compiled
+
+    class Own(Holonomic):
+        def place(self, poses):
+            return super().place(poses)
+
+    o = Own(np.array(UNIT, dtype=float))
+    assert not CollisionChecker((0, 0, 10, 10), [], o.place, o.rho).compiled
+    assert CollisionChecker((0, 0, 10, 10), [], m.place, m.rho, compiled=True).compiled
+
+
+def bundled():
+    for name in example_names():
+        try:
+            yield name, setup(load_example(name), "rrt")
+        except Exception:  # models this build cannot plan for
+            continue
+
+
+@pytest.mark.parametrize("name,s", list(bundled()))
+def test_examples_agree_with_brute_force(name, s):
+    space, sc, model = s.space, s.scenario, s.space.model
+    c = CollisionChecker(sc.bounds, sc.obstacles, model.place, model.rho, cover=model.cover,
+                         compiled=True)
+    slow = CollisionChecker(sc.bounds, sc.obstacles, model.place, model.rho, cover=model.cover,
+                            compiled=False)
+    assert c.compiled
+    space.checker = c
+    rng = np.random.default_rng(7)
+    poses = model.sample_uniform(rng, c.bounds, 5000)
+    want = reference_hits(sc.bounds, sc.obstacles, model.place(poses)[0])
+    assert np.array_equal(c.is_free(poses), want == -2)
+    hits = 0
+    for _ in range(150):
+        path = space.steer(space.sample(), space.sample())
+        if path is None:
+            continue
+        path = path.prefix(6.0)
+        motion = space.sample_path(path)
+        got = c.first_collision(motion)
+        assert got == slow.first_collision(motion)
+        exact = reference_first(sc.bounds, sc.obstacles, model.place(motion)[0])
+        assert (None if got is None else (got.index, got.obstacle)) == exact
+        # check_motion: the first colliding pose after the start, counting the poses examined
+        before = c.checks
+        hit = space.check_motion(path)
+        exact = reference_first(sc.bounds, sc.obstacles, model.place(motion[1:])[0])
+        assert (None if hit is None else (hit.index - 1, hit.obstacle)) == exact
+        assert c.checks - before == (len(motion) - 1 if hit is None else hit.index)
+        hits += hit is not None
+    assert hits > 0
+
+
+coord = st.integers(-4, 4).map(float) | st.floats(-4, 4, allow_nan=False, width=32).map(float)
+point = st.tuples(coord, coord)
+
+
+@given(point, point, point, point)
+def test_segment_intersection_matches_shapely(a, b, c, d):
+    got = _collide.segments_intersect(*a, *b, *c, *d)
+    assume(got != 2)
+    want = shapely.intersects(shapely.LineString([a, b]) if a != b else shapely.Point(a),
+                              shapely.LineString([c, d]) if c != d else shapely.Point(c))
+    assert got == int(want)
+
+
+@given(st.lists(st.tuples(st.integers(1, 5), st.integers(0, 359)), min_size=3, max_size=9,
+                unique_by=lambda t: t[1]), point)
+def test_point_in_polygon_matches_shapely(spokes, p):
+    spokes.sort(key=lambda t: t[1])
+    ring = np.array([[round(r * math.cos(math.radians(a)), 1), round(r * math.sin(math.radians(a)), 1)]
+                     for r, a in spokes])
+    poly = shapely.Polygon(ring)
+    assume(poly.is_valid and poly.area > 0)
+    got = _collide.point_in_polygon(p[0], p[1], ring[:, 0].copy(), ring[:, 1].copy(), 0, len(ring))
+    assume(got != 2)
+    assert got == int(poly.covers(shapely.Point(p)))
+
+
+@given(point)
+def test_point_on_the_boundary_counts_as_inside(p):
+    ring = np.array(U_SHAPE, dtype=float)
+    for (x0, y0), (x1, y1) in zip(ring, np.roll(ring, -1, axis=0), strict=True):
+        for t in (0.0, 0.25, 0.5):
+            q = (x0 + t * (x1 - x0), y0 + t * (y1 - y0))
+            assert _collide.point_in_polygon(q[0], q[1], ring[:, 0].copy(), ring[:, 1].copy(),
+                                             0, len(ring)) == 1
+    got = _collide.point_in_polygon(p[0] + 5, p[1] + 5, ring[:, 0].copy(), ring[:, 1].copy(),
+                                    0, len(ring))
+    assert got == int(shapely.Polygon(ring).covers(shapely.Point(p[0] + 5, p[1] + 5)))
