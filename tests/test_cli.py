@@ -64,3 +64,14 @@ def test_console_script_runs():
     r = subprocess.run([sys.executable, "-m", "pathviz", "examples"], capture_output=True,
                        text=True, check=True)
     assert "maze_holonomic: holonomic, solvable" in r.stdout
+
+
+def test_reeds_shepp_svg_dashes_reverse_and_rings_cusps(tmp_path, capsys):
+    out = tmp_path / "park.svg"
+    assert main(["plan", "parallel_parking_reeds_shepp", "--seed", "2", "--svg", str(out)]) == 0
+    summary = capsys.readouterr().out
+    assert "cusps" in summary
+    svg = out.read_text()
+    path_part = svg[svg.index('stroke="#D55E00"'):]
+    assert "stroke-dasharray" in path_part      # the solution reverses
+    assert 'fill="none" stroke="#000"' in svg    # and its cusps are ringed

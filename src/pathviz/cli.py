@@ -51,12 +51,19 @@ def _plan(args: argparse.Namespace) -> int:
     else:
         st = f.stats
         length = f"length {st.path_length:.2f} m, " if st.path_length is not None else ""
+        if sol is not None and any(seg.direction < 0 for p in sol.paths for seg in p.segments):
+            length += f"{_cusps(sol.paths)} cusps, "
         _out(f"{scenario.name}: {f.status.value} ({f.reason}): {length}{st.nodes} nodes, "
              f"{st.edges} edges, {st.iterations} iterations, {st.collision_checks} collision "
              f"checks, {st.elapsed_s * 1000:.1f} ms [{cls.name}, seed {args.seed}]")
         if args.svg:
             _out(f"picture written to {args.svg}")
     return 0 if result.solved else 1
+
+
+def _cusps(paths) -> int:  # type: ignore[no-untyped-def]
+    dirs = [seg.direction for p in paths for seg in p.segments if seg.length > 0]
+    return sum(1 for a, b in zip(dirs, dirs[1:], strict=False) if a != b)
 
 
 def _planners(args: argparse.Namespace) -> int:
