@@ -17,6 +17,8 @@ ob = pytest.importorskip("ompl.base")
 RADII = (0.05, 0.4, 1.0, 3.7)
 REL = 1e-6
 ABS = 1e-7
+SNAP = 2e-12
+"""Lengths may differ from the exact ones by ~1e-12 r: arcs and offsets below 1e-12 r are zero."""
 WORDS = {"LSL", "RSR", "LSR", "RSL", "LRL", "RLR"}
 
 
@@ -227,9 +229,8 @@ def test_path_reaches_goal(q0: np.ndarray, q1: np.ndarray, radius: float) -> Non
 def test_bounds(q0: np.ndarray, q1: np.ndarray, radius: float) -> None:
     d = dubins_distance(q0, q1[None], radius)[0]
     euclid = math.hypot(q1[0] - q0[0], q1[1] - q0[1])
-    assert d >= euclid * (1 - 1e-12) - 1e-12
-    # the straight line is taken for goals within 1e-12 rad of the start's heading
-    assert d >= dubins_lower_bound(q0, q1[None], radius)[0] * (1 - 1e-12) - 2e-12 * radius
+    assert d >= euclid * (1 - 1e-12) - SNAP * radius
+    assert d >= dubins_lower_bound(q0, q1[None], radius)[0] * (1 - 1e-12) - SNAP * radius
     assert dubins_lower_bound(q0, q1[None], radius)[0] >= euclid * (1 - 1e-12)
     assert d <= euclid + (4 * np.pi + 2) * radius  # an LSL word always exists
 
@@ -240,4 +241,4 @@ def test_scaling(q0: np.ndarray, q1: np.ndarray, radius: float, s: float) -> Non
     scale = np.array([s, s, 1.0])
     d = dubins_distance(q0, q1[None], radius)[0]
     ds = dubins_distance(q0 * scale, (q1 * scale)[None], radius * s)[0]
-    assert ds == pytest.approx(s * d, rel=1e-9, abs=1e-12 * s)
+    assert ds == pytest.approx(s * d, rel=1e-9, abs=SNAP * radius * s)

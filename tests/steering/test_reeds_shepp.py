@@ -25,6 +25,8 @@ ob = pytest.importorskip("ompl.base")
 RADII = (0.05, 0.4, 1.0, 3.7)
 REL = 1e-6
 ABS = 1e-7
+SNAP = 2e-12
+"""Lengths may differ from the exact ones by ~1e-12 r: arcs and offsets below 1e-12 r are zero."""
 
 
 # -- helpers ---------------------------------------------------------------------------------
@@ -249,13 +251,12 @@ def test_path_reaches_goal(q0: np.ndarray, q1: np.ndarray, radius: float) -> Non
 def test_metric_properties(q0: np.ndarray, q1: np.ndarray, radius: float) -> None:
     d = reeds_shepp_distance(q0, q1[None], radius)[0]
     back = reeds_shepp_distance(q1, q0[None], radius)[0]
-    assert d == pytest.approx(back, rel=1e-9, abs=1e-12)
-    assert d <= dubins_distance(q0, q1[None], radius)[0] * (1 + 1e-12) + 1e-12
-    assert d <= dubins_path(q0, q1, radius).length * (1 + 1e-12) + 1e-12
+    assert d == pytest.approx(back, rel=1e-9, abs=SNAP * radius)
+    assert d <= dubins_distance(q0, q1[None], radius)[0] * (1 + 1e-12) + SNAP * radius
+    assert d <= dubins_path(q0, q1, radius).length * (1 + 1e-12) + SNAP * radius
     euclid = math.hypot(q1[0] - q0[0], q1[1] - q0[1])
-    assert d >= euclid * (1 - 1e-12) - 1e-12
-    # the straight line is taken for goals within 1e-12 rad of the start's heading
-    assert d >= reeds_shepp_lower_bound(q0, q1[None], radius)[0] * (1 - 1e-12) - 2e-12 * radius
+    assert d >= euclid * (1 - 1e-12) - SNAP * radius
+    assert d >= reeds_shepp_lower_bound(q0, q1[None], radius)[0] * (1 - 1e-12) - SNAP * radius
 
 
 @settings(max_examples=200, deadline=None)
@@ -264,4 +265,4 @@ def test_scaling(q0: np.ndarray, q1: np.ndarray, radius: float, s: float) -> Non
     scale = np.array([s, s, 1.0])
     d = reeds_shepp_distance(q0, q1[None], radius)[0]
     ds = reeds_shepp_distance(q0 * scale, (q1 * scale)[None], radius * s)[0]
-    assert ds == pytest.approx(s * d, rel=1e-9, abs=1e-12 * s)
+    assert ds == pytest.approx(s * d, rel=1e-9, abs=SNAP * radius * s)
