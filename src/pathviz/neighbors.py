@@ -1,9 +1,9 @@
 """Nearest-neighbour search over a growing set of poses with a cheap lower-bound prefilter.
 
 Car distances are not metrics (Dubins is not even symmetric), so metric trees do not apply. The
-search keeps poses in a preallocated array, bounds every distance from below by the Euclidean
-distance of the positions, and computes exact distances only for the candidates whose bound can
-still beat the best exact distance found so far, in blocks of closest bounds first.
+search keeps poses in a preallocated array and bounds every distance from below (the Euclidean
+distance of the positions, or better): exact distances are computed for the poses with the
+smallest bounds, and then only for those whose bound can still beat the k-th best found.
 """
 
 from __future__ import annotations
@@ -16,6 +16,9 @@ from numpy.typing import NDArray
 __all__ = ["LinearNeighbors"]
 
 Metric = Callable[[NDArray[np.float64], NDArray[np.float64]], NDArray[np.float64]]
+# A compiled search: (query, poses, count, k) -> (indices, distances), closest first.
+Search = Callable[[NDArray[np.float64], NDArray[np.float64], int, int],
+                  tuple[NDArray[np.int64], NDArray[np.float64]]]
 
 _BLOCK = 64
 
@@ -25,16 +28,18 @@ class LinearNeighbors:
 
     ``distance`` is called as ``distance(query, candidates)`` and must return (N,) costs; the
     caller fixes its direction (to or from the query). ``cheap`` skips the prefilter for models
-    whose exact distance costs no more than the bound.
+    whose exact distance costs no more than the bound. ``search``, when a model has one, does the
+    whole k-nearest query in compiled code with the same semantics.
     """
 
     def __init__(self, dim: int, distance: Metric, bound: Metric, cheap: bool,
-                 capacity: int = 1024) -> None:
+                 capacity: int = 1024, search: Search | None = None) -> None:
         self.poses = np.empty((capacity, dim))
         self.size = 0
         self.distance = distance
         self.bound = bound
         self.cheap = cheap
+        self.search = search
 
     def add(self, pose: NDArray[np.float64]) -> int:
         if self.size == len(self.poses):
@@ -59,27 +64,24 @@ class LinearNeighbors:
         k = min(k, self.size)
         if k == 0:
             return np.empty(0, dtype=np.int64), np.empty(0)
+        if self.search is not None:
+            return self.search(q, self.poses, self.size, k)
         if self.cheap or self.size <= _BLOCK:
             d = self.distance(q, pts)
             idx = np.argpartition(d, k - 1)[:k] if k < self.size else np.arange(self.size)
             order = np.argsort(d[idx], kind="stable")
             return idx[order], d[idx[order]]
         lb = self.bound(q, pts)
-        order = np.argsort(lb, kind="stable")
-        found_i: list[NDArray[np.int64]] = []
-        found_d: list[NDArray[np.float64]] = []
-        kth = np.inf
-        for s in range(0, self.size, _BLOCK):
-            block = order[s : s + _BLOCK]
-            if lb[block[0]] > kth:
-                break
-            found_i.append(block)
-            found_d.append(self.distance(q, pts[block]))
-            if sum(len(b) for b in found_i) >= k:
-                allv = np.concatenate(found_d)
-                kth = float(np.partition(allv, k - 1)[k - 1])
-        ii, dd = np.concatenate(found_i), np.concatenate(found_d)
-        sel = np.argsort(dd, kind="stable")[:k]
+        # The _BLOCK smallest bounds first; then every pose whose bound could still beat the k-th
+        # exact distance found. Two linear passes, no full sort.
+        first = np.argpartition(lb, _BLOCK - 1)[:_BLOCK]
+        d_first = self.distance(q, pts[first])
+        kth = float(np.partition(d_first, k - 1)[k - 1]) if k <= _BLOCK else np.inf
+        rest = np.flatnonzero(lb <= kth)
+        rest = rest[~np.isin(rest, first, assume_unique=True)]
+        ii = np.concatenate((first, rest))
+        dd = np.concatenate((d_first, self.distance(q, pts[rest]) if rest.size else rest * 0.0))
+        sel = np.lexsort((ii, dd))[:k]
         return ii[sel], dd[sel]
 
     def within(self, q: NDArray[np.float64], radius: float) -> NDArray[np.int64]:

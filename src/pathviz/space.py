@@ -50,6 +50,9 @@ class PlanningSpace:
     def lower_bound(self, a: NDArray, b: NDArray) -> NDArray[np.float64]:
         return self.model.lower_bound(a, b)
 
+    def searcher(self, into: bool):  # type: ignore[no-untyped-def]
+        return self.model.searcher(into)
+
     def steer(self, a: NDArray, b: NDArray) -> LocalPath | None:
         return self.model.steer(a, b)
 

@@ -72,6 +72,13 @@ class RobotModel(ABC):
     def distance(self, a: Pose, b: Poses) -> NDArray[np.float64]:
         """Cost of the local path from ``a`` to each row of ``b``: shape (N,)."""
 
+    def searcher(self, into: bool):  # type: ignore[no-untyped-def]
+        """A compiled k-nearest search (see :mod:`pathviz.neighbors`), or None to use numpy.
+
+        ``into`` measures paths from the stored poses to the query, else from the query.
+        """
+        return None
+
     def distance_to(self, a: Poses, b: Pose) -> NDArray[np.float64]:
         """Cost of the local path from each row of ``a`` to ``b``: shape (N,)."""
         return self.distance(b, a)

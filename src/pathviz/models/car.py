@@ -6,6 +6,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pathviz.models.base import Pose, Poses, RobotModel
+from pathviz.steering._nearest import DUBINS, REEDS_SHEPP, car_knn
 from pathviz.steering.base import LocalPath
 from pathviz.steering.dubins import dubins_distance, dubins_lower_bound, dubins_path
 from pathviz.steering.reeds_shepp import (
@@ -20,9 +21,19 @@ __all__ = ["DubinsCar", "ReedsSheppCar"]
 class _Car(RobotModel):
     cheap_distance = False  # exact distances are pruned by the lower bound in neighbour search
 
+    word: int
+
     def __init__(self, footprint: NDArray[np.float64], turning_radius: float) -> None:
         super().__init__(footprint, turning_radius)
         self.r = float(turning_radius)
+
+    def searcher(self, into: bool):  # type: ignore[no-untyped-def]
+        word, r = self.word, self.r
+
+        def search(q, pts, n, k):  # type: ignore[no-untyped-def]
+            return car_knn(word, q, pts, n, r, k, into)
+
+        return search
 
 
 class DubinsCar(_Car):
@@ -30,6 +41,7 @@ class DubinsCar(_Car):
 
     name = "dubins"
     symmetric = False
+    word = DUBINS
 
     def distance(self, a: Pose, b: Poses) -> NDArray[np.float64]:
         return dubins_distance(a[:3], b[:, :3], self.r)
@@ -52,6 +64,7 @@ class ReedsSheppCar(_Car):
 
     name = "reeds_shepp"
     symmetric = True
+    word = REEDS_SHEPP
 
     def distance(self, a: Pose, b: Poses) -> NDArray[np.float64]:
         return reeds_shepp_distance(a[:3], b[:, :3], self.r)

@@ -35,7 +35,8 @@ class Roadmap:
     def __init__(self, space: PlanningSpace) -> None:
         self.space = space
         self.nn = LinearNeighbors(space.model.dim, lambda q, pts: space.distance(q, pts),
-                                  space.lower_bound, getattr(space.model, "cheap_distance", True))
+                                  space.lower_bound, getattr(space.model, "cheap_distance", True),
+                                  search=space.searcher(into=False))
         self.out: Edges = {}
 
     def __len__(self) -> int:

@@ -26,7 +26,8 @@ class Tree:
         metric = ((lambda q, pts: space.distance_to(pts, q)) if forward
                   else (lambda q, pts: space.distance(q, pts)))
         cheap = getattr(space.model, "cheap_distance", True)
-        self.nn = LinearNeighbors(root.shape[0], metric, space.lower_bound, cheap)
+        self.nn = LinearNeighbors(root.shape[0], metric, space.lower_bound, cheap,
+                                  search=space.searcher(into=forward))
         self.parents: list[int] = []
         self.paths: list[LocalPath | None] = []
         self.add(root, -1, None)
