@@ -1,8 +1,10 @@
 """Compiled scalar helpers shared by the car steering kernels.
 
 Everything here is compiled by numba on first use and cached on disk (``cache=True``), so only the
-first process after an install or an edit pays the compile time. The helpers work on one pose pair
-in the start pose's frame, scaled so that the turning radius is 1.
+first process after an install or an edit pays the compile time (a few seconds for the Reeds-Shepp
+kernel, see benchmarks/bench_steering.py). The helpers work on one pose pair in the start pose's
+frame, scaled so that the turning radius is 1; :func:`run_batch` splits large batches across
+threads (the kernels release the GIL).
 """
 
 from __future__ import annotations
