@@ -179,6 +179,10 @@ def test_known_values() -> None:
 
 
 def test_input_forms() -> None:
+    bad = dubins_distance([0, 0, 0], [[np.nan, 0, 0], [1, 1, np.inf], [1, 1, 1]], 1.0)
+    assert np.isinf(bad[:2]).all() and np.isfinite(bad[2])
+    with pytest.raises(ValueError):
+        dubins_path([0, 0, np.nan], [1, 1, 1], 1.0)
     assert dubins_distance((1, 2, 3), [4, 5, 6], 1.0).shape == (1,)
     assert dubins_distance([0, 0, 0], np.empty((0, 3)), 1.0).shape == (0,)
     p = dubins_path([0, 0, 0.5], [1, 1, -9.0], 1.0)

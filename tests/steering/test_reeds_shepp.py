@@ -188,6 +188,10 @@ def test_known_values() -> None:
 
 
 def test_input_forms() -> None:
+    bad = reeds_shepp_distance([0, 0, 0], [[np.nan, 0, 0], [1, 1, np.inf], [1, 1, 1]], 1.0)
+    assert np.isinf(bad[:2]).all() and np.isfinite(bad[2])
+    with pytest.raises(ValueError):
+        reeds_shepp_path([0, 0, np.nan], [1, 1, 1], 1.0)
     d = reeds_shepp_distance((1, 2, 3), [4, 5, 6], 1.0)
     assert d.shape == (1,)
     assert reeds_shepp_distance([0, 0, 0], np.empty((0, 3)), 1.0).shape == (0,)

@@ -130,7 +130,10 @@ def as_pose(q: ArrayLike) -> NDArray[np.float64]:
     a = np.array(q, dtype=np.float64).reshape(-1)
     if a.shape[0] < 3:
         raise ValueError(f"a pose needs x, y and heading, got {a.shape[0]} values")
-    return a[:3].copy()
+    a = a[:3].copy()
+    if not (math.isfinite(a[0]) and math.isfinite(a[1]) and math.isfinite(a[2])):
+        raise ValueError(f"pose values must be finite, got {a.tolist()}")
+    return a
 
 
 def as_poses(q: ArrayLike) -> NDArray[np.float64]:

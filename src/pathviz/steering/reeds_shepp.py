@@ -131,7 +131,8 @@ def reeds_shepp_distance(q0: ArrayLike, Q: ArrayLike, radius: float) -> NDArray[
     ndarray, shape (N,)
         Lengths in metres, equal to ``reeds_shepp_path(q0, Q[i], radius).length``. One compiled call
         handles all goals; batches of 4096 goals or more are split across threads (environment
-        variable ``PATHVIZ_STEERING_THREADS``, default: up to 2).
+        variable ``PATHVIZ_STEERING_THREADS``, default: up to 2). Goals with a non-finite
+        coordinate get an infinite length.
 
     Examples
     --------
