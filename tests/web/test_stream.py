@@ -8,6 +8,7 @@ import time
 import pytest
 from fastapi.testclient import TestClient
 
+from pathviz.planners.base import RANGE
 from pathviz.run import plan
 from pathviz.scenario import parse_scenario
 
@@ -28,7 +29,7 @@ def test_a_run_streams_started_events_result_done(client, open_scene, talk, help
         started = t.recv()
         assert started["type"] == "started" and started["run"] == 1
         assert started["planner"] == "rrt" and started["seed"] == 5
-        assert started["params"]["max_nodes"] == 300 and started["params"]["range"] == 4.0
+        assert started["params"]["max_nodes"] == 300 and started["params"]["range"] == RANGE.default
         assert t.recv() == {"type": "state", "run": 1, "state": "running", "delivered": 0}
         got = t.run_to_end()
     frames = [m for m in got if m["type"] == "events"]

@@ -29,7 +29,7 @@ COMMON_PARAMS: tuple[Param, ...] = (
           "Collision-check step: no point of the robot moves farther between checked poses", "m"),
     Param("shortcut", bool, True, None, None, "Shorten the found path with the local planner"),
 )
-RANGE = Param("range", float, 4.0, 0.05, 1000.0,
+RANGE = Param("range", float, 8.0, 0.05, 1000.0,
               "Longest motion added to a tree in one step (a cost: metres for cars)", "m")
 
 Solve = Generator[Event, None, list[LocalPath] | None]

@@ -52,7 +52,7 @@ class EST(Planner):
     label = "EST"
     summary = "Expands nodes chosen with probability falling with the density of nodes around them."
     params = (RANGE,
-              Param("density_radius", float, 2.0, 0.01, 1000.0,
+              Param("density_radius", float, 3.0, 0.01, 1000.0,
                     "Nodes closer than this count towards a node's density", "m"),
               Param("bidirectional", bool, True, None, None, "Grow a second tree from the goal"),
               *COMMON_PARAMS)

@@ -34,9 +34,13 @@ class Roadmap:
 
     def __init__(self, space: PlanningSpace) -> None:
         self.space = space
+        cheap = getattr(space.model, "cheap_distance", True)
         self.nn = LinearNeighbors(space.model.dim, lambda q, pts: space.distance(q, pts),
-                                  space.lower_bound, getattr(space.model, "cheap_distance", True),
-                                  search=space.searcher(into=False))
+                                  space.lower_bound, cheap, search=space.searcher(into=False))
+        # Directed roadmaps also look for the nodes with the shortest paths *into* a pose.
+        self.nn_into = self.nn if space.symmetric else LinearNeighbors(
+            space.model.dim, lambda q, pts: space.distance_to(pts, q), space.lower_bound, cheap,
+            search=space.searcher(into=True))
         self.out: Edges = {}
 
     def __len__(self) -> int:
@@ -44,6 +48,8 @@ class Roadmap:
 
     def add(self, pose: NDArray[np.float64]) -> int:
         i = self.nn.add(pose)
+        if self.nn_into is not self.nn:
+            self.nn_into.add(pose)
         self.out[i] = {}
         return i
 
@@ -60,7 +66,8 @@ class PRM(Planner):
     label = "PRM"
     summary = "Roadmap of random free poses, each joined to its k nearest; A* from start to goal."
     multi_query = True
-    params = (Param("samples", int, 300, 2, 100_000, "Free poses added to the roadmap per batch"),
+    params = (Param("samples", int, 100, 2, 100_000,
+                    "Free poses added to the roadmap before each query attempt"),
               Param("neighbors", int, 10, 1, 100,
                     "Nearest nodes each node tries to connect to (k)"),
               Param("max_edge", float, 1000.0, 0.05, 10_000.0,
@@ -104,17 +111,18 @@ class PRM(Planner):
             self.nodes += 1
             yield NodeAdded(TreeId.ROADMAP, i, pose)
         for i in range(first, len(rm)):
-            for j in self._near(rm, rm.nn.poses[i], exclude=i):
+            q = rm.nn.poses[i]
+            pairs = [(i, j) for j in self._near(rm.nn, q, i)]
+            if not space.symmetric:
+                pairs += [(j, i) for j in self._near(rm.nn_into, q, i)]
+            for a, b in pairs:
                 if self.stop_reason(term) is not None:
                     return
-                pairs = [(i, j)] if space.symmetric else [(i, j), (j, i)]
-                for a, b in pairs:
-                    if b in rm.out[a]:
-                        continue
+                if b not in rm.out[a]:
                     yield from self._try_edge(space, rm, a, b)
 
-    def _near(self, rm: Roadmap, q: NDArray[np.float64], exclude: int = -1) -> list[int]:
-        idx, dist = rm.nn.k_nearest(q, self.p["neighbors"] + 1)
+    def _near(self, nn: LinearNeighbors, q: NDArray[np.float64], exclude: int) -> list[int]:
+        idx, dist = nn.k_nearest(q, self.p["neighbors"] + 1)
         return [int(j) for j, d in zip(idx, dist, strict=True)
                 if j != exclude and d <= self.p["max_edge"]][: self.p["neighbors"]]
 
@@ -139,8 +147,7 @@ class PRM(Planner):
         assert rm is not None
         k = self.p["neighbors"]
         near_start = [int(v) for v in rm.nn.k_nearest(problem.start, k)[0]]
-        dist_to_goal = space.distance_to(rm.nn.active, problem.goal)
-        near_goal = [int(v) for v in np.argsort(dist_to_goal, kind="stable")[:k]]
+        near_goal = [int(v) for v in rm.nn_into.k_nearest(problem.goal, k)[0]]
         starts = self._links(space, problem.start, near_start, outgoing=True)
         if not starts:
             return None
