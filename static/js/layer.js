@@ -2,14 +2,18 @@
 // frame costs one drawImage however many edges there are. Only edges new since the last frame are
 // traced; a camera change redraws the layer in time-boxed chunks into a second canvas while the
 // old bitmap is shown moved and scaled to the new view, so panning over 20,000 edges stays smooth.
+// Canvas drawing is recorded and rasterised later, at the first read; a one-pixel read after each
+// chunk makes the rasterising happen inside the time box instead of in one long frame. Edges
+// outside the view are skipped.
 
-import { cameraKey, relativeTransform, worldMatrix } from "./camera.js";
+import { cameraKey, relativeTransform, visibleWorld, worldMatrix } from "./camera.js";
 import { tracePath } from "./localpath.js";
 import { COLORS } from "./palette.js";
 
 const EDGE_PX = 1.25;
 const NODE_PX = 2.5;
 const CUSP_PX = 2.2;
+const CHUNK = 160;
 
 function makeCanvas() {
   return typeof OffscreenCanvas === "function" ? new OffscreenCanvas(1, 1) : document.createElement("canvas");
@@ -18,7 +22,8 @@ function makeCanvas() {
 class Surface {
   constructor() {
     this.canvas = makeCanvas();
-    this.ctx = this.canvas.getContext("2d");
+    // A CPU bitmap: its chunks are rasterised (and timed) where they are drawn.
+    this.ctx = this.canvas.getContext("2d", { willReadFrequently: true });
     this.camera = null;
     this.key = null;
     this.drawn = 0;
@@ -38,6 +43,9 @@ class Surface {
     }
     this.camera = camera;
     this.key = cameraKey(camera);
+    const [x0, y0, x1, y1] = visibleWorld(camera);
+    const m = 4 / camera.scale;
+    this.view = [x0 - m, y0 - m, x1 + m, y1 + m];
     this.run = run;
     this.revision = run ? run.revision : -1;
     this.drawn = 0;
@@ -47,8 +55,10 @@ class Surface {
   drawUpTo(end, deadline) {
     const items = this.run ? this.run.items : [];
     while (this.drawn < end) {
-      const stop = Math.min(end, this.drawn + 400);
-      drawItems(this.ctx, this.camera, items, this.drawn, stop);
+      const stop = Math.min(end, this.drawn + CHUNK);
+      if (drawItems(this.ctx, this.camera, this.view, items, this.drawn, stop)) {
+        this.ctx.getImageData(0, 0, 1, 1);
+      }
       this.drawn = stop;
       if (performance.now() > deadline) break;
     }
@@ -114,16 +124,29 @@ export class EdgeLayer {
   }
 }
 
-/** Trace items [from, to) in a few batched strokes: one per tree and direction. */
-function drawItems(ctx, camera, items, from, to) {
+/**
+ * Trace the items [from, to) that meet `view` (world box) in a few batched strokes: one per tree
+ * and direction. Returns whether anything was drawn.
+ */
+function drawItems(ctx, camera, view, items, from, to) {
   const m = worldMatrix(camera);
   ctx.setTransform(m[0], m[1], m[2], m[3], m[4], m[5]);
   const px = 1 / camera.scale;
   const fwd = [null, null, null], rev = [null, null, null], nodes = [null, null, null];
   const cusps = [];
+  const [vx0, vy0, vx1, vy1] = view;
+  let any = false;
   for (let i = from; i < to; i++) {
     const it = items[i];
     const t = it.tree;
+    if (it.kind === "edge") {
+      const b = it.box;
+      if (b[2] < vx0 || b[0] > vx1 || b[3] < vy0 || b[1] > vy1) continue;
+    } else {
+      const [x, y] = it.pose;
+      if (x < vx0 || x > vx1 || y < vy0 || y > vy1) continue;
+    }
+    any = true;
     if (it.kind === "edge") {
       fwd[t] ??= new Path2D();
       rev[t] ??= new Path2D();
@@ -151,4 +174,5 @@ function drawItems(ctx, camera, items, from, to) {
     ctx.fillStyle = COLORS.cusp ?? "#000";
     ctx.fill(p);
   }
+  return any;
 }

@@ -169,7 +169,10 @@ async function boot() {
   let last = performance.now();
   let seen = -1;
   let panelsAt = 0;
+  const work = new Float32Array(1 << 15);
+  let frames = 0;
   function frame(now) {
+    const t0 = performance.now();
     const dt = now - last;
     last = now;
     runner.tick(now, dt);
@@ -192,6 +195,7 @@ async function boot() {
       robotForm.render(st.scenario);
       plannerForm.render(st.settings, st.mode === "planning" || st.mode === "paused");
     }
+    work[frames++ % work.length] = performance.now() - t0;
     requestAnimationFrame(frame);
   }
   requestAnimationFrame(frame);
@@ -205,6 +209,7 @@ async function boot() {
     get draftPoints() { return app.state.draft ? app.state.draft.points.length : 0; },
     get draftProblem() { return app.state.draft?.problem ?? null; },
     get validation() { return app.state.validation; },
+    get validationError() { return app.state.validationError; },
     get startFree() { return app.state.validation ? app.state.validation.start_free : null; },
     get goalFree() { return app.state.validation ? app.state.validation.goal_free : null; },
     get settings() { return JSON.parse(JSON.stringify(app.state.settings)); },
@@ -227,6 +232,13 @@ async function boot() {
     get scenarioId() { return app.state.scenarioId; },
     get shareUrl() { return app.state.share?.url ?? null; },
     get camera() { return { ...app.camera }; },
+    /** Milliseconds of work in each of the last frames (up to 32768), oldest first. */
+    get frameWork() {
+      const n = Math.min(frames, work.length);
+      const out = [];
+      for (let i = frames - n; i < frames; i++) out.push(work[i % work.length]);
+      return out;
+    },
     /** Page (client) coordinates of the world point (x, y). */
     toClient(x, y) {
       const r = canvas.getBoundingClientRect();

@@ -57,9 +57,10 @@ function paintSamples(ctx, cam, run) {
 }
 
 function paintFlashes(ctx, cam, run, robot, now) {
-  const live = run.flashes.filter((f) => now - f.t < FLASH_MS);
+  // A rejection that is the latest event stays until the next one (paused, stepping, scrubbing).
+  const live = run.flashes.filter((f) => now - f.t < FLASH_MS || f.ev === run.lastEvent);
   live.forEach((f, i) => {
-    const a = 1 - (now - f.t) / FLASH_MS;
+    const a = f.ev === run.lastEvent ? 1 : 1 - (now - f.t) / FLASH_MS;
     ctx.globalAlpha = Math.max(0, a);
     strokePath(ctx, cam, f.ev.path, COLORS.collision, 3);
     const [sx, sy] = worldToScreen(cam, f.ev.where[0], f.ev.where[1]);

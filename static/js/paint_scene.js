@@ -166,8 +166,10 @@ export function paintRobots(ctx, cam, state) {
       arrow: false,
     });
     const dir = d.direction < 0 ? d.pose[2] + Math.PI : d.pose[2];
-    const L = 30 / cam.scale;
-    arrow(ctx, cam, d.pose, [d.pose[0] + L * Math.cos(dir), d.pose[1] + L * Math.sin(dir)], "#000", 3);
+    const L = 40 / cam.scale;
+    const tip = [d.pose[0] + L * Math.cos(dir), d.pose[1] + L * Math.sin(dir)];
+    arrow(ctx, cam, d.pose, tip, "#000", 7);
+    arrow(ctx, cam, d.pose, tip, COLORS.drive, 3.5);
     note(ctx, cam, d.pose, d.direction < 0 ? "reverse" : "forward", d.direction < 0 ? "#7a4d00" : "#005f43");
   }
   if (state.overlays.bounds && state.validation && state.validation.robot_radius) {

@@ -59,7 +59,7 @@ export class Panels {
     scrub.max = String(run ? run.received : 0);
     if (document.activeElement !== scrub) scrub.value = String(run ? run.cursor : 0);
     this.$("#scrub-label").textContent = run ? `${run.cursor} / ${run.received}` : "0 / 0";
-    this.$("#replay-play").textContent = replaying && runner.playback.direction > 0 ? "❚❚ Replay" : "⟲ Replay";
+    this.$("#replay-play").textContent = replaying && runner.playback.direction > 0 ? "❚❚ Replay" : "▶ Replay";
     this.enable("drive", Boolean(runner.solution()));
 
     const idx = SPEEDS.indexOf(state.speed);

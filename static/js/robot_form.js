@@ -6,6 +6,10 @@ import { numberField, selectField } from "./fields.js";
 
 const DEG = 180 / Math.PI;
 const CARS = new Set(["dubins", "reeds_shepp", "trailer"]);
+const MODEL_LABELS = {
+  holonomic: "Holonomic", diff_drive: "Differential drive", dubins: "Dubins car",
+  reeds_shepp: "Reeds-Shepp car", trailer: "Car with trailer",
+};
 
 /**
  * One entry of GET /api/models ({name, description, pose_dim, fields, available}) in the shape the
@@ -17,7 +21,7 @@ export function modelInfo(m) {
   const needsRadius = Boolean(fields.turning_radius) || (!m.fields && CARS.has(m.name));
   return {
     name: m.name,
-    label: m.label ?? m.name.replace(/_/g, " "),
+    label: m.label ?? MODEL_LABELS[m.name] ?? m.name.replace(/_/g, " "),
     summary: m.summary ?? m.description ?? "",
     available: m.available !== false,
     dim: m.pose_dim ?? (m.name === "trailer" ? 4 : 3),
@@ -149,7 +153,7 @@ export class RobotForm {
     row.className = "row";
     this.el.appendChild(row);
     ["xmin", "ymin", "xmax", "ymax"].forEach((name, k) => {
-      const f = numberField({ name, type: "float", unit: "m", min: -1000, max: 1000 }, 0, (v) => {
+      const f = numberField({ name, type: "float", unit: "m" }, 0, (v) => {
         const b = this.current().bounds.slice();
         b[k] = v;
         if (b[2] > b[0] && b[3] > b[1]) this.h.bounds(b);

@@ -8,6 +8,17 @@ import { sampleCount } from "./localpath.js";
 const RECENT_SAMPLES = 24;
 const FLASHES = 16;
 
+/**
+ * A layer item for an edge, with a box that surely holds it: the reference point never gets
+ * farther from the start than the path's length (used to skip edges outside the view).
+ */
+function edgeItem(tree, path) {
+  const [x, y] = path.start;
+  let L = 0;
+  for (const s of path.segments) L += s.length;
+  return { kind: "edge", tree, path, box: [x - L, y - L, x + L, y + L] };
+}
+
 export class Run {
   /** `meta`: {run, planner, seed, params, scenario, resolution, rho}. */
   constructor(meta) {
@@ -91,15 +102,15 @@ export class Run {
         if (ev.path) {
           c.edges++;
           c.checks += this.checksOf(ev.path);
-          this.items.push({ kind: "edge", tree: ev.tree, path: ev.path });
+          this.items.push(edgeItem(ev.tree, ev.path));
           this.lastPath = ev.path;
         }
-        this.items.push({ kind: "node", tree: ev.tree, pose: ev.pose });
+        this.items.push({ kind: "node", tree: ev.tree, pose: ev.pose, box: null });
         break;
       case "edge":
         c.edges++;
         c.checks += this.checksOf(ev.path);
-        this.items.push({ kind: "edge", tree: ev.tree, path: ev.path });
+        this.items.push(edgeItem(ev.tree, ev.path));
         this.lastPath = ev.path;
         break;
       case "rejected":

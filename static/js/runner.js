@@ -233,8 +233,9 @@ export class Runner {
     run.following = false;
     const r = run.result;
     const words = { solved: "path found", no_path: "no path", stopped: "stopped" }[r.status] ?? r.status;
-    const len = r.stats?.path_length != null ? ` — ${r.stats.path_length.toFixed(2)} m` : "";
-    this.app.message(`${words}${len}: ${r.reason}`, r.status === "solved" ? "success" : "info");
+    const len = r.stats?.path_length != null ? `: ${r.stats.path_length.toFixed(2)} m` : "";
+    const why = r.reason && r.reason !== words ? ` (${r.reason})` : "";
+    this.app.message(`${words}${len}${why}`, r.status === "solved" ? "success" : "info");
     this.store.set({ runState: "done" });
   }
 }

@@ -103,8 +103,18 @@ class Applet:
         return self.page.evaluate(f"() => window.pathviz.{expr}")
 
     def wait(self, condition: str, timeout: float = 15_000) -> None:
-        self.page.wait_for_function(f"() => {{ const p = window.pathviz; return {condition}; }}",
-                                    timeout=timeout)
+        """Wait until the JS ``condition`` on ``p`` (the page's pathviz handle) holds."""
+        try:
+            self.page.wait_for_function(
+                f"() => {{ const p = window.pathviz; return {condition}; }}", timeout=timeout)
+        except Exception as exc:
+            raise AssertionError(f"timed out waiting for {condition}; page: {self.snapshot()}") from exc
+
+    def snapshot(self) -> dict[str, Any]:
+        return self.page.evaluate("""() => { const p = window.pathviz; return p && {
+            mode: p.mode, message: p.message, status: p.statusText, received: p.received,
+            applied: p.applied, runState: p.runState, validationError: p.validationError,
+            startFree: p.startFree, goalFree: p.goalFree, obstacles: p.obstacleCount}; }""")
 
     def xy(self, x: float, y: float) -> tuple[float, float]:
         pt = self.page.evaluate(f"() => window.pathviz.toClient({x}, {y})")
