@@ -76,8 +76,8 @@ def sample_cost(space, paths, repeat: int) -> float:
 
 def part_motions(n: int, repeat: int) -> None:
     w = sys.stdout.write
-    w("check_motion on the same motions (best of %d runs; us per call / ns per sampled pose)\n"
-      % repeat)
+    w(f"check_motion on the same motions (best of {repeat} runs; us per call / ns per sampled "
+      "pose)\n")
     w(f"{'scenario':26} {'motions':>7} {'poses/m':>7} {'hit %':>6} {'sample us':>9} "
       f"{'shapely us':>10} {'kernel us':>9} {'speed-up':>8} {'shapely ns/pose':>15} "
       f"{'kernel ns/pose':>14}\n")
@@ -135,7 +135,8 @@ c.first_collision(np.array([[5.0, 3.4, 0.1], [5.0, 5.0, 0.0]]))
 t3 = time.perf_counter()
 c.is_free(np.array([[5.0, 3.4, 0.1]]))
 t4 = time.perf_counter()
-print(f"import {t1 - t0:.2f} s, first first_collision {t3 - t2:.2f} s, first is_free {t4 - t3:.3f} s")
+print(f"import {t1 - t0:.2f} s, first first_collision {t3 - t2:.2f} s, "
+      f"then is_free {t4 - t3:.3f} s")
 """
 
 
@@ -145,7 +146,7 @@ def part_compile() -> None:
         for label in ("cold cache", "warm cache"):
             out = subprocess.run([sys.executable, "-c", _COLD], env=env, capture_output=True,
                                  text=True, check=True).stdout.strip()
-            print(f"{label}: {out}")
+            sys.stdout.write(f"{label}: {out}\n")
 
 
 def main() -> None:

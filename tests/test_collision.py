@@ -295,8 +295,8 @@ def test_segment_intersection_matches_shapely(a, b, c, d):
                 unique_by=lambda t: t[1]), point)
 def test_point_in_polygon_matches_shapely(spokes, p):
     spokes.sort(key=lambda t: t[1])
-    ring = np.array([[round(r * math.cos(math.radians(a)), 1), round(r * math.sin(math.radians(a)), 1)]
-                     for r, a in spokes])
+    ring = np.array([[round(r * math.cos(math.radians(a)), 1),
+                      round(r * math.sin(math.radians(a)), 1)] for r, a in spokes])
     poly = shapely.Polygon(ring)
     assume(poly.is_valid and poly.area > 0)
     got = _collide.point_in_polygon(p[0], p[1], ring[:, 0].copy(), ring[:, 1].copy(), 0, len(ring))

@@ -46,7 +46,8 @@ _SOME = -3  # certainly collides (decided by the grid); the obstacle is found on
 _FREE = -2
 _UNSURE = -4  # from the compiled kernel: decide this pose with shapely
 
-COMPILED = os.environ.get("PATHVIZ_COMPILED", "1").strip().lower() not in ("0", "false", "no", "off")
+_OFF = ("0", "false", "no", "off")
+COMPILED = os.environ.get("PATHVIZ_COMPILED", "1").strip().lower() not in _OFF
 """Default for ``CollisionChecker(compiled=None)``: use the compiled kernel where it applies."""
 
 
@@ -298,6 +299,7 @@ class CollisionChecker:
     def _first_compiled(self, poses: NDArray[np.float64]) -> Collision | None:
         from pathviz._collide import first_hit
 
+        assert self._kargs is not None
         n = poses.shape[0]
         cos, sin = np.cos(poses[:, 2]), np.sin(poses[:, 2])
         begin = 0
