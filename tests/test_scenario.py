@@ -62,7 +62,8 @@ def test_too_few_vertices_and_degenerate():
 
 
 def test_empty_bounds():
-    assert "empty bounds" in str(bad(bounds=[0, 0, 0, 10]))
+    e = bad(bounds=[0, 0, 0, 10])
+    assert locs(e) == [("bounds",)] and "empty bounds" in str(e)
 
 
 def test_pose_outside_bounds():

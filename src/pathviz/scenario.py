@@ -58,10 +58,13 @@ class ScenarioError(ValueError):
 
     @classmethod
     def from_validation(cls, exc: ValidationError) -> ScenarioError:
-        errs = [
-            {"loc": list(e["loc"]), "msg": e["msg"].removeprefix("Value error, ")}
-            for e in exc.errors(include_url=False)
-        ]
+        errs = []
+        for e in exc.errors(include_url=False):
+            loc, msg = list(e["loc"]), e["msg"].removeprefix("Value error, ")
+            head, sep, rest = msg.partition(": ")
+            if not loc and sep and head in Scenario.model_fields:
+                loc, msg = [head], rest  # whole-scenario checks name their field first
+            errs.append({"loc": loc, "msg": msg})
         return cls(errs, any("too large" in e["msg"] for e in errs))
 
 

@@ -28,17 +28,10 @@ Loc = tuple[str, ...]
 
 
 def error_items(exc: ScenarioError, prefix: Loc = ("scenario",)) -> list[dict[str, Any]]:
-    """ScenarioError's errors with ``loc`` relative to the request body.
-
-    Scenario-level messages such as ``"bounds: empty bounds"`` get the field into ``loc``.
-    """
+    """ScenarioError's errors with ``loc`` relative to the request body."""
     out = []
     for e in exc.errors:
         loc, msg = list(e["loc"]), str(e["msg"])
-        if not loc:
-            head, sep, rest = msg.partition(": ")
-            if sep and head in Scenario.model_fields:
-                loc, msg = [head], rest
         if prefix and not (loc and loc[0] in _OWN_LOCS):
             loc = [*prefix, *loc]
         out.append({"loc": loc, "msg": msg})
