@@ -59,7 +59,8 @@ def _rigid_footprint(place: Any) -> NDArray[np.float64] | None:
     from pathviz.models.base import RobotModel
 
     model = getattr(place, "__self__", None)
-    if not isinstance(model, RobotModel) or getattr(place, "__func__", None) is not RobotModel.place:
+    stock = getattr(place, "__func__", None) is RobotModel.place
+    if not isinstance(model, RobotModel) or not stock:
         return None
     fps = model.footprints
     if len(fps) != 1:
