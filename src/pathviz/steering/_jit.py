@@ -50,7 +50,7 @@ EPS = 1e-12
 
 def jit(fn: F) -> F:
     """Compile ``fn`` in nopython mode with an on-disk cache."""
-    return numba.njit(cache=True, nogil=True)(fn)  # type: ignore[no-any-return]
+    return numba.njit(cache=True, nogil=True)(fn)  # type: ignore[return-value]
 
 
 @jit
