@@ -71,13 +71,14 @@ def dubins_solve(x: float, y: float, phi: float) -> tuple[float, int, float, flo
         if rho_b2 >= 4.0:
             u = math.sqrt(rho_b2 - 4.0)
             if u < best:
-                t = wrap_2pi(math.atan2(yb, xb) + math.atan2(2.0, u))
+                # t = theta_B + atan2(2, u) = arg(B (u + 2i))
+                t = wrap_2pi(math.atan2(2.0 * xb + yb * u, xb * u - 2.0 * yb))
                 v = wrap_2pi(t - pr)
                 length = t + u + v
                 if length < best:
                     best, code, bt, bu, bv = length, 2 + m, t, u, v
         # LRL / RLR, both roots of the middle arc
-        if rho_a2 <= 16.0:
+        if rho_a2 <= 16.0 and 0.5 * math.sqrt(rho_a2) < best:  # u >= 2 asin(rho / 4) >= rho / 2
             half = math.asin(min(1.0, 0.25 * math.sqrt(rho_a2)))
             for k in range(2):
                 u = 2.0 * half if k == 0 else TWO_PI - 2.0 * half
