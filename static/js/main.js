@@ -219,6 +219,8 @@ async function boot() {
     get applied() { return app.state.run ? app.state.run.cursor : 0; },
     get nodeCount() { return app.state.run ? app.state.run.counts.nodes : 0; },
     get edgeCount() { return app.state.run ? app.state.run.counts.edges : 0; },
+    /** Events applied so far by kind: {iterations, nodes, edges, samples, rejected, checks, expand}. */
+    get counts() { return app.state.run ? { ...app.state.run.counts } : null; },
     get stats() { return app.state.run ? app.state.run.stats() : null; },
     get result() { return app.state.run?.result ? JSON.parse(JSON.stringify({ ...app.state.run.result, solution: undefined })) : null; },
     get solved() { return Boolean(app.state.run?.solution); },

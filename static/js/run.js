@@ -50,7 +50,7 @@ export class Run {
     this.revision++;
     this.poses = [new Map(), new Map(), new Map()];
     this.items = [];
-    this.counts = { iterations: 0, nodes: 0, edges: 0, samples: 0, rejected: 0, checks: 0 };
+    this.counts = { iterations: 0, nodes: 0, edges: 0, samples: 0, rejected: 0, checks: 0, expand: 0 };
     this.recentSamples = [];
     this.flashes = [];
     this.expand = null;
@@ -121,6 +121,7 @@ export class Run {
         if (this.flashes.length > FLASHES) this.flashes.shift();
         break;
       case "expand":
+        c.expand++;
         this.expand = ev;
         break;
       case "connected":

@@ -134,9 +134,11 @@ class Applet:
         self.page.click(f"[data-command={name}]")
 
     def open_example(self, name: str) -> None:
+        before = self.get("message && window.pathviz.message.t")
         self.page.select_option("#example", name)
         self.command("openExample")
-        self.wait(f"p.scenario.name === {name!r} && p.validation !== null")
+        self.wait(f"p.message && p.message.t !== {before or 0} && "
+                  f"p.message.text === 'example {name} opened' && p.validation !== null")
 
     def new_scene(self) -> None:
         self.command("newScene")

@@ -127,3 +127,24 @@ def test_save_and_reopen_by_link(applet, browser_context):
         page.screenshot(path=str(applet.screenshot("share-dialog").parent / "share-reopened.png"))
     finally:
         other.close()
+
+
+@pytest.mark.parametrize(("planner", "example"), [("prm", "maze_holonomic"),
+                                                   ("est", "maze_diff_drive")])
+def test_roadmap_and_expansion_are_drawn(applet, planner, example):
+    applet.open_example(example)
+    applet.choose_planner(planner)
+    applet.set_param("max_nodes", 400)
+    applet.set_speed(None)
+    applet.command("run")
+    applet.wait("p.mode === 'done'", timeout=30_000)
+    counts = applet.get("counts")
+    assert counts["nodes"] > 10 and applet.get("layerEdges") > 0
+    if planner == "prm":
+        assert counts["edges"] > counts["nodes"]  # a roadmap, not a tree
+    else:
+        assert counts["expand"] > 0  # EST's choice of node is an event of its own
+    applet.page.keyboard.press("c")  # configuration-space obstacles
+    applet.page.keyboard.press("b")  # bounding volumes
+    applet.wait("p.layerComplete")
+    applet.screenshot(f"run-{planner}-overlays")
