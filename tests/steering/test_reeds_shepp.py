@@ -205,6 +205,25 @@ def test_input_forms() -> None:
         reeds_shepp_path([0, 0, 0], [1, 1, 1], -1.0)
 
 
+def test_pruned_search_matches_exhaustive_search() -> None:
+    """The solver's shortcuts lose nothing: all words in another order, with no stand-in for the
+    best length, give the same lengths (the full search the solver falls back on)."""
+    from pathviz.steering import _rs_words as w
+
+    rng = np.random.default_rng(13)
+    for x, y, phi in np.column_stack([rng.uniform(-6, 6, (3000, 2)), rng.uniform(-4, 4, 3000)]):
+        s, c = math.sin(phi), math.cos(phi)
+        st = (math.inf, 0, 0.0, 0.0, 0.0)
+        for m in (0, 1):
+            xa, ya, xb, yb = w._centres(x, y, s, c, m)
+            ra, rb = math.hypot(xa, ya), math.hypot(xb, yb)
+            st = w._cheap_all(st, m, phi, s, c, xa, ya, xb, yb, ra, rb)
+        for m in (0, 1):
+            xa, ya, xb, yb = w._centres(x, y, s, c, m)
+            st = w._rest(st, m, phi, s, c, xa, ya, xb, yb, math.hypot(xa, ya), math.hypot(xb, yb))
+        assert w.rs_solve(x, y, phi)[0] == pytest.approx(st[0], rel=1e-12, abs=1e-12)
+
+
 def test_all_48_words_occur() -> None:
     rng = np.random.default_rng(11)
     goals = np.column_stack([rng.uniform(-4, 4, (6000, 2)), rng.uniform(-np.pi, np.pi, 6000)])

@@ -309,20 +309,27 @@ def rs_solve(x: float, y: float, phi: float) -> State:
     rb0 = math.sqrt(xb0 * xb0 + yb0 * yb0)
     ra1 = math.sqrt(xa1 * xa1 + ya1 * ya1)
     rb1 = math.sqrt(xb1 * xb1 + yb1 * yb1)
-    # Words 0, 7 and 9 have exact bounds: solve the least, and the others only if that fails.
+    # Words 0, 7 and 9 have exact bounds. The least one stands in for the best length (code -1)
+    # while the other words are tried, and is solved only if none of them beats it.
     pick = _cheap_args(0, 0, 0, phi, s, c, xa0, ya0, xb0, yb0, ra0, rb0)
     low, pick = _cheap_pick(math.inf, pick, 0, phi, s, c, xa0, ya0, xb0, yb0, ra0, rb0)
     low, pick = _cheap_pick(low, pick, 1, phi, s, c, xa1, ya1, xb1, yb1, ra1, rb1)
-    st = (math.inf, 0, 0.0, 0.0, 0.0)
-    if low < math.inf:
-        st = _exact(st, pick[0], pick[1], pick[2], pick[4], pick[5], pick[6], pick[9], pick[10],
-                    pick[11])
-    if not st[0] <= low + MARGIN:
-        st = _cheap_all(st, 0, phi, s, c, xa0, ya0, xb0, yb0, ra0, rb0)
-        st = _cheap_all(st, 1, phi, s, c, xa1, ya1, xb1, yb1, ra1, rb1)
+    st = (low, -1, 0.0, 0.0, 0.0)
     st = _rest(st, 0, phi, s, c, xa0, ya0, xb0, yb0, ra0, rb0)
     st = _rest(st, 1, phi, s, c, xa1, ya1, xb1, yb1, ra1, rb1)
-    return st
+    if st[1] >= 0:
+        return st
+    if low < math.inf:
+        st = _exact((math.inf, 0, 0.0, 0.0, 0.0), pick[0], pick[1], pick[2], pick[4], pick[5],
+                    pick[6], pick[9], pick[10], pick[11])
+        if st[0] <= low + MARGIN:
+            return st
+    # The stand-in failed its exact test (a boundary case): try every word.
+    st = (math.inf, 0, 0.0, 0.0, 0.0)
+    st = _cheap_all(st, 0, phi, s, c, xa0, ya0, xb0, yb0, ra0, rb0)
+    st = _cheap_all(st, 1, phi, s, c, xa1, ya1, xb1, yb1, ra1, rb1)
+    st = _rest(st, 0, phi, s, c, xa0, ya0, xb0, yb0, ra0, rb0)
+    return _rest(st, 1, phi, s, c, xa1, ya1, xb1, yb1, ra1, rb1)
 
 
 @jit
