@@ -35,8 +35,9 @@ section 8, derived again from the centre chains.
 Cost: the batch distance runs this solver for every pair, so atan2 (the expensive part) is only
 evaluated for words that may win. Each word first passes sign tests on sin t and sin v (cheap
 products of z with cos phi and sin phi, with slack, so no valid word is dropped) and a lower
-bound on its length: exact for words 0, 7 and 9, chords |e^(it) - 1| <= |t| for the others. Of
-the words whose bound is below the best length so far only one or two per pair are solved. Time
+bound on its length: exact for words 0, 7 and 9, chords |e^(it) - 1| <= |t| for the others. The
+least bound of words 0, 7 and 9 stands in for the best length, and that word is solved only if
+no other word beats it; about two atan2 per pair remain. Time
 flip maps A = (a, b) to (-a, b), so two differences of each kind serve all 44 candidates.
 """
 
