@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import asyncio
+from concurrent.futures import ThreadPoolExecutor
 import json
 
 from pathviz.web.errors import BodyLimit
@@ -35,7 +36,9 @@ def _call(app, messages, headers=()):
         sent.append(msg)
 
     scope = {"type": "http", "method": "POST", "path": "/", "headers": list(headers)}
-    asyncio.run(asyncio.wait_for(app(scope, receive, send), 5))
+    # A fresh thread has no running event loop even when another test's (Playwright's) does.
+    with ThreadPoolExecutor(1) as pool:
+        pool.submit(asyncio.run, asyncio.wait_for(app(scope, receive, send), 5)).result()
     status = sent[0]["status"]
     body = b"".join(m.get("body", b"") for m in sent[1:])
     return status, body
