@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import math
 
 import pytest
@@ -113,3 +114,26 @@ def test_help_overlay_lists_shortcuts(applet):
     applet.screenshot("help")
     applet.page.keyboard.press("Escape")
     expect(dialog).to_be_hidden()
+
+
+def test_download_and_upload_scenario_file(applet, tmp_path):
+    applet.open_example("parallel_parking_reeds_shepp")
+    with applet.page.expect_download() as info:
+        applet.command("download")
+    path = tmp_path / info.value.suggested_filename
+    info.value.save_as(path)
+    data = json.loads(path.read_text())
+    assert data["robot"]["model"] == "reeds_shepp" and len(data["obstacles"]) == 3
+    assert data["pathviz"]["planner"] == applet.get("settings.planner")  # optional extra field
+
+    applet.new_scene()
+    assert applet.get("obstacleCount") == 0
+    applet.page.set_input_files("#upload", str(path))
+    applet.wait("p.obstacleCount === 3 && p.scenario.robot.model === 'reeds_shepp'")
+
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"bounds": [0, 0, 10]}')
+    applet.page.set_input_files("#upload", str(bad))
+    applet.wait("p.message && p.message.level === 'error'")
+    expect(applet.page.locator("#toast")).to_contain_text("bounds")
+    assert applet.get("obstacleCount") == 3
