@@ -18,6 +18,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pathviz.geometry.angles import wrap_to_pi
+from pathviz.steering._sample import sample_segments
 
 __all__ = ["Kind", "Segment", "LocalPath", "arc", "straight", "spin"]
 
@@ -139,16 +140,14 @@ class LocalPath:
 
         Returns an array (K, dim) with headings wrapped to [-pi, pi).
         """
-        counts = [math.ceil((sg.length + rho * abs(sg.turn)) / resolution) for sg in self.segments]
-        out = np.empty((1 + max(1, sum(counts)), self.start.shape[0]))
+        rows = np.array([(1.0 if sg.kind is Kind.FREE else 0.0, sg.direction * sg.length, sg.turn,
+                          sg.course or 0.0, math.ceil((sg.length + rho * abs(sg.turn)) / resolution))
+                         for sg in self.segments]).reshape(-1, 5)
+        total = int(rows[:, 4].sum())
+        out = np.empty((1 + max(1, total), self.start.shape[0]))
         out[:] = self.start
-        starts, k = self._starts, 1
-        for i, (seg, n) in enumerate(zip(self.segments, counts, strict=True)):
-            if n:
-                frac = np.arange(1, n + 1) / n
-                out[k : k + n, :3] = _advance(np.broadcast_to(starts[i], (n, 3)), seg, frac)
-                k += n
-        out[:, 2] = np.mod(out[:, 2] + np.pi, 2 * np.pi) - np.pi
+        out[0, 2] = wrap_to_pi(self.start[2])
+        sample_segments(self._starts, rows, out)
         out[-1] = self.end
         out[-1, 2] = wrap_to_pi(self.end[2])
         return out
