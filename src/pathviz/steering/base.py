@@ -140,9 +140,10 @@ class LocalPath:
 
         Returns an array (K, dim) with headings wrapped to [-pi, pi).
         """
-        rows = np.array([(1.0 if sg.kind is Kind.FREE else 0.0, sg.direction * sg.length, sg.turn,
-                          sg.course or 0.0, math.ceil((sg.length + rho * abs(sg.turn)) / resolution))
-                         for sg in self.segments]).reshape(-1, 5)
+        rows = np.array([
+            (1.0 if sg.kind is Kind.FREE else 0.0, sg.direction * sg.length, sg.turn,
+             sg.course or 0.0, math.ceil((sg.length + rho * abs(sg.turn)) / resolution))
+            for sg in self.segments]).reshape(-1, 5)
         total = int(rows[:, 4].sum())
         out = np.empty((1 + max(1, total), self.start.shape[0]))
         out[:] = self.start
