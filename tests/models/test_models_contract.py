@@ -31,6 +31,8 @@ def test_distance_contract(name, a, b):
     assert float(m.lower_bound(a, b[None])[0]) <= d_ab + 1e-9
     if m.symmetric:
         assert d_ab == pytest.approx(float(m.distance(b, a[None])[0]), rel=1e-9, abs=1e-9)
+    if not m.symmetric and np.hypot(*(a[:2] - b[:2])) < 1e-6:
+        return  # a forward car's length jumps by a whole loop at rounding-level offsets
     assert float(m.distance_to(a[None], b)[0]) == pytest.approx(
         float(m.distance(a, b[None])[0]), rel=1e-9, abs=1e-9)
 
