@@ -25,13 +25,14 @@ def main() -> None:
     ap.add_argument("--planners", nargs="+", default=sorted(PLANNERS))
     ap.add_argument("--seeds", type=int, default=20)
     ap.add_argument("--time-limit", type=float, default=10.0)
+    ap.add_argument("--scenarios", nargs="+", help="only these examples")
     args = ap.parse_args()
     w = sys.stdout.write
     w(f"{'scenario':30} {'planner':12} {'solved':>7} {'median ms':>10} {'nodes':>7} "
       f"{'checks':>8} {'length m':>9}\n")
     for name in example_names():
         sc = load_example(name)
-        if sc.robot.model not in args.models:
+        if sc.robot.model not in args.models or (args.scenarios and name not in args.scenarios):
             continue
         for planner in args.planners:
             times, nodes, checks, lengths, ok = [], [], [], [], 0
