@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import math
 from typing import Any
+
+import numpy as np
 
 from pathviz.scenario import Scenario, parse_scenario
 
@@ -20,3 +23,22 @@ def scene(obstacles: list[Any] | None = None, model: str = "holonomic", start=(1
 
 def box(x0: float, y0: float, x1: float, y1: float) -> list[list[float]]:
     return [[x0, y0], [x1, y0], [x1, y1], [x0, y1]]
+
+
+def integrate(path):  # type: ignore[no-untyped-def]
+    """Drive a local path's segments from its start with textbook formulas (circle centres, not
+    the library's chord form) and return the pose reached: an independent check of the data."""
+    x, y, th = (float(v) for v in path.start[:3])
+    for seg in path.segments:
+        d = seg.direction * seg.length
+        if seg.kind.value == "H":
+            x, y = x + d * math.cos(seg.course), y + d * math.sin(seg.course)
+        elif abs(seg.turn) < 1e-12:
+            x, y = x + d * math.cos(th), y + d * math.sin(th)
+        else:
+            radius = d / seg.turn  # signed: positive turns about a centre on the left
+            cx, cy = x - radius * math.sin(th), y + radius * math.cos(th)
+            th2 = th + seg.turn
+            x, y = cx + radius * math.sin(th2), cy - radius * math.cos(th2)
+        th += seg.turn
+    return np.array([x, y, th])

@@ -7,6 +7,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
+from helpers import integrate
 from pathviz.models import MODELS
 from pathviz.scenario import RobotSpec
 
@@ -49,7 +50,7 @@ def test_steer_contract(name, a, b):
     assert np.array_equal(pts[-1, :2], b[:2])
     assert math.isclose(math.cos(pts[-1, 2]), math.cos(b[2]), abs_tol=1e-12)
     # Integrating the segments lands on the goal (the stored end is not what is checked here).
-    reached = path._at_measure(np.array([path.cost]), path._costs())[0]
+    reached = integrate(path)
     assert np.allclose(reached[:2], b[:2], atol=1e-8)
     assert abs(math.remainder(reached[2] - b[2], 2 * math.pi)) < 1e-8
     assert np.all(np.hypot(*np.diff(pts[:, :2], axis=0).T) <= 0.05 + 1e-9)

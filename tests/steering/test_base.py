@@ -4,6 +4,7 @@ import numpy as np
 from hypothesis import given
 from hypothesis import strategies as st
 
+from helpers import integrate
 from pathviz.steering.base import Kind, LocalPath, arc, spin, straight
 
 R = 2.0
@@ -13,9 +14,7 @@ def three_part(d1: float, d2: float, d3: float, dirs=(1, 1, 1)) -> LocalPath:
     segs = (arc(Kind.LEFT, d1, dirs[0], R), straight(d2, dirs[1]), arc(Kind.RIGHT, d3, dirs[2], R))
     start = np.array([1.0, 2.0, 0.3])
     probe = LocalPath(start, start, segs, radius=R)
-    end = probe.pose_at_cost(1e18)  # == start (end unknown yet); integrate instead:
-    end = probe._at_measure(np.array([probe.cost]), probe._costs())[0]
-    return LocalPath(start, end, segs, radius=R)
+    return LocalPath(start, integrate(probe), segs, radius=R)
 
 
 def test_quarter_circle_left_by_hand():
@@ -29,8 +28,7 @@ def test_quarter_circle_left_by_hand():
 def test_reverse_right_arc_by_hand():
     # Backing up on a right arc turns the heading left (positive), moving the car backwards.
     p = LocalPath(np.zeros(3), np.zeros(3), (arc(Kind.RIGHT, math.pi * R / 2, -1, R),), radius=R)
-    end = p._at_measure(np.array([p.cost]), p._costs())[0]
-    assert np.allclose(end, [-R, -R, math.pi / 2])  # centre (0, -R), a quarter turn
+    assert np.allclose(integrate(p), [-R, -R, math.pi / 2])  # centre (0, -R), a quarter turn
 
 
 lengths = st.floats(0.0, 10.0)

@@ -114,16 +114,9 @@ class LocalPath:
         return [s.length + (w * abs(s.turn) if s.kind in (Kind.SPIN, Kind.FREE) else 0.0)
                 for s in self.segments]
 
-    def _costs(self) -> NDArray[np.float64]:
-        return np.array(self._cost_list())
-
     @property
     def cost(self) -> float:
         return float(sum(self._cost_list()))
-
-    def sweep(self, rho: float) -> NDArray[np.float64]:
-        """Per-segment bound on how far any point within ``rho`` of the reference point moves."""
-        return np.array([s.length + rho * abs(s.turn) for s in self.segments])
 
     @property
     def cusps(self) -> int:
@@ -151,30 +144,6 @@ class LocalPath:
         sample_segments(self._starts, rows, out)
         out[-1] = self.end
         out[-1, 2] = wrap_to_pi(self.end[2])
-        return out
-
-    def _at_measure(self, sigma: NDArray[np.float64], measure: NDArray[np.float64]) -> NDArray:
-        dim = self.start.shape[0]
-        out = np.empty((sigma.shape[0], dim))
-        out[:] = self.start
-        if not self.segments:
-            return out
-        starts = self._starts
-        if len(self.segments) == 1:
-            total = measure[0]
-            frac = np.minimum(sigma / total, 1.0) if total > 0 else np.ones_like(sigma)
-            out[:, :3] = _advance(np.broadcast_to(starts[0], (len(sigma), 3)), self.segments[0],
-                                  frac)
-            return out
-        cum = np.concatenate(([0.0], np.cumsum(measure)))
-        idx = np.searchsorted(cum, sigma, side="right") - 1
-        idx = np.minimum(np.maximum(idx, 0), len(self.segments) - 1)
-        safe = np.where(measure[idx] > 0, measure[idx], 1.0)
-        frac = np.minimum(np.maximum((sigma - cum[idx]) / safe, 0.0), 1.0)
-        for i, seg in enumerate(self.segments):
-            m = idx == i
-            if m.any():
-                out[m, :3] = _advance(starts[idx[m]], seg, frac[m])
         return out
 
     def pose_at_cost(self, c: float) -> NDArray[np.float64]:
