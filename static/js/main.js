@@ -68,8 +68,12 @@ async function boot() {
   app.scheduleValidate(0);
 
   // Forms.
+  // Forms re-render in the frame loop; a change that alters a form's fields re-renders it at
+  // once, so that no input is ever typed into just before it is replaced.
   const robotForm = new RobotForm(document.getElementById("robot-form"), modelList, {
-    robot: (robot) => app.edit(setRobot(app.state.scenario, robot)),
+    robot: (robot) => {
+      if (app.edit(setRobot(app.state.scenario, robot))) robotForm.render(app.state.scenario);
+    },
     pose: (which, pose) => app.edit(setPose(app.state.scenario, which, pose)),
     bounds: (b) => { if (app.edit(setBounds(app.state.scenario, b))) app.fit(); },
     scenario: () => app.state.scenario,
@@ -78,6 +82,7 @@ async function boot() {
     planner: (name) => {
       const p = planners.find((x) => x.name === name);
       app.setSettings({ planner: name, params: paramsFor(p, app.state.settings.params) });
+      plannerForm.render(app.state.settings);
     },
     param: (name, value) => app.setSettings({ params: { ...app.state.settings.params, [name]: value } }),
     seed: (seed) => app.setSettings({ seed }),

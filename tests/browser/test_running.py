@@ -43,6 +43,9 @@ def test_rrt_connect_holonomic_streams_and_solves(applet):
 def test_pause_and_step_one_event(applet):
     applet.open_example("maze_holonomic")
     applet.choose_planner("rrt")
+    applet.set_param("range", 0.5)  # short steps, no goal bias: far from done when stopped
+    applet.set_param("goal_bias", 0)
+    applet.wait("p.settings.params.range === 0.5 && p.settings.params.goal_bias === 0")
     applet.set_speed(20)
     applet.command("run")
     applet.wait("p.received > 5")
