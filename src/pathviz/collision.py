@@ -270,10 +270,10 @@ class CollisionChecker:
         return on & grid[ix, iy]
 
     def _all_in(self, grid: NDArray[np.bool_], pts: NDArray[np.float64]) -> NDArray[np.bool_]:
-        return self._lookup(grid, pts).all(axis=1)
+        return np.asarray(self._lookup(grid, pts).all(axis=1))
 
     def _any_in(self, grid: NDArray[np.bool_], pts: NDArray[np.float64]) -> NDArray[np.bool_]:
-        return self._lookup(grid, pts).any(axis=1)
+        return np.asarray(self._lookup(grid, pts).any(axis=1))
 
     def is_free(self, poses: NDArray[np.float64]) -> NDArray[np.bool_]:
         """Whether each pose (N, dim) is collision free: a boolean array (N,)."""

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -53,8 +54,8 @@ class ScenarioError(ValueError):
         super().__init__("; ".join(f"{_loc(e['loc'])}: {e['msg']}" for e in errors))
 
     @classmethod
-    def at(cls, loc: list[str | int], msg: str, too_large: bool = False) -> ScenarioError:
-        return cls([{"loc": loc, "msg": msg}], too_large)
+    def at(cls, loc: Sequence[str | int], msg: str, too_large: bool = False) -> ScenarioError:
+        return cls([{"loc": list(loc), "msg": msg}], too_large)
 
     @classmethod
     def from_validation(cls, exc: ValidationError) -> ScenarioError:

@@ -59,8 +59,8 @@ def render_svg(scenario: Scenario, events: Iterable[Event], footprints: list[NDA
     for poly in cspace or []:
         closed = np.vstack([poly, poly[:1]])
         body.append(_poly(closed, fill="#f0e0a0", fill_opacity="0.5", stroke="none"))
-    for poly in scenario.obstacles:
-        pts = " ".join(f"{x},{y}" for x, y in poly)
+    for obstacle in scenario.obstacles:
+        pts = " ".join(f"{x},{y}" for x, y in obstacle)
         body.append(f'<polygon points="{pts}" fill="#555" stroke="#222" stroke-width="{u:.3f}"/>')
     solution: SolutionFound | None = None
     for ev in events:
