@@ -2,9 +2,9 @@
 
     python benchmarks/bench_neighbors.py
 
-Prints the time per nearest query for Dubins and Reeds-Shepp models, with the lower-bound
-prefilter (what the planners use) and with exact distances to every node, and the time of a whole
-RRT iteration on an open 200 m x 200 m field for scale.
+Prints the time per nearest query for Dubins and Reeds-Shepp models with the compiled pruned
+search (what the planners use) and with exact distances to every node (one batch call), and the
+time of a whole RRT iteration on an open 200 m x 200 m field for scale.
 """
 
 from __future__ import annotations
@@ -37,8 +37,11 @@ def main() -> None:
         model = MODELS[name](RobotSpec(model=name, footprint=CAR, turning_radius=4.0))
         pts = model.sample_uniform(rng, bounds, 10_000)
         queries = model.sample_uniform(rng, bounds, 300)
-        pruned = LinearNeighbors(3, lambda q, p: model.distance_to(p, q), model.lower_bound, False)
-        brute = LinearNeighbors(3, lambda q, p: model.distance_to(p, q), model.lower_bound, True)
+        def metric(q, p, m=model):  # type: ignore[no-untyped-def]
+            return m.distance_to(p, q)
+
+        pruned = LinearNeighbors(3, metric, model.lower_bound, False, search=model.searcher(True))
+        brute = LinearNeighbors(3, metric, model.lower_bound, True)
         for p in pts:
             pruned.add(p)
             brute.add(p)
@@ -46,7 +49,7 @@ def main() -> None:
         for q in queries[:20]:
             assert pruned.nearest(q)[1] == brute.nearest(q)[1]
         tp, tb = per_query(pruned, queries), per_query(brute, queries)
-        w(f"{name:12} 10,000 nodes: nearest {tp * 1e6:8.1f} us pruned, {tb * 1e6:8.1f} us brute "
+        w(f"{name:12} 10,000 nodes: nearest {tp * 1e6:8.1f} us pruned, {tb * 1e6:8.1f} us exact "
           f"force ({tb / tp:.1f}x)\n")
     sc = parse_scenario({"bounds": [0, 0, 200, 200], "robot": {"model": "reeds_shepp",
                          "footprint": CAR, "turning_radius": 4.0},

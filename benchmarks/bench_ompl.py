@@ -28,12 +28,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import shapely
-from shapely.geometry import Polygon, box
-from shapely.ops import unary_union
-
 from ompl import base as ob
 from ompl import geometric as og
 from ompl import util as ou
+from shapely.geometry import Polygon, box
+from shapely.ops import unary_union
 
 from pathviz.run import collect, plan, setup
 from pathviz.scenario import example_names, load_example
@@ -154,7 +153,7 @@ class OmplProblem:
         space = self.pv.space
         if not space.checker.is_free(poses).all():
             return False
-        for a, b in zip(poses[:-1], poses[1:]):
+        for a, b in zip(poses[:-1], poses[1:], strict=True):
             local = space.steer(a, b)
             if not space.checker.is_free(local.sample(RECHECK_RESOLUTION, space.model.rho)).all():
                 return False
@@ -191,16 +190,19 @@ def main() -> None:
 
     w = sys.stdout.write
     w(f"{args.seeds} seeds, time limit {limit:g} s; time = median ms to first solution "
-      f"(solve() only; unsolved runs count as {limit:g} s); len = median path length of solved runs\n"
+      f"(solve() only; unsolved runs count as {limit:g} s); "
+      f"len = median path length of solved runs\n"
       f"OMPL default = default validity checking resolution; OMPL 0.1 = state spacing 0.1 "
-      f"(pathviz's); 'inv' = exact OMPL paths that pathviz's checker rejects (counted as failures)\n"
+      f"(pathviz's); 'inv' = exact OMPL paths that pathviz's checker rejects "
+      f"(counted as failures)\n"
       f"ratio = pathviz median time / OMPL median time (< 1: pathviz faster)\n\n")
     head = f"{'solved':>13} {'time ms':>9} {'len':>7}"
     w(f"{'':28} {'':12} {'pathviz':^31}|{'OMPL default':^31}|{'OMPL 0.1':^31}|{'ratio':^15}\n")
     w(f"{'scenario':28} {'planner':12} {head}|{head}|{head}|{'default':>7} {'0.1':>7}\n")
     sys.stdout.flush()
 
-    ratios: dict[str, dict[str, list[float]]] = {p: {"default": [], "0.1": []} for p in args.planners}
+    ratios: dict[str, dict[str, list[float]]] = {
+        p: {"default": [], "0.1": []} for p in args.planners}
     for name in names:
         problem = OmplProblem(name)
         sc = problem.scenario
@@ -222,7 +224,8 @@ def main() -> None:
             w(f"{name:28} {planner:12} {pv.cell()}|{od.cell()}|{o1.cell()}|{rd:7.3f} {r1:7.3f}\n")
             sys.stdout.flush()
 
-    w("\ngeometric mean of pathviz/OMPL median time over the car scenarios (dubins, reeds_shepp):\n")
+    w("\ngeometric mean of pathviz/OMPL median time over the car scenarios "
+      "(dubins, reeds_shepp):\n")
     for planner, rs in ratios.items():
         if rs["default"]:
             w(f"  {planner:12} vs OMPL default {geomean(rs['default']):7.3f}   "

@@ -60,7 +60,7 @@ class PlanningSpace:
         return bool(self.checker.is_free(pose[None, :])[0])
 
     def check_motion(self, path: LocalPath) -> Collision | None:
-        """None when the whole motion is free, else the first collision found (index into samples)."""
+        """None when the whole motion is free, else the first collision (index into the samples)."""
         poses = path.sample(self.resolution, self.model.rho)
         self.last_motion = poses
         if self.checker.compiled:
