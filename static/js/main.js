@@ -192,7 +192,7 @@ async function boot() {
       app.dirty = false;
       draw(ctx, st, app.camera, layer);
     }
-    const live = st.mode === "planning" || st.mode === "paused" || runner.playback.replaying;
+    const live = st.mode === "planning" || st.mode === "paused" || runner.playback.replaying || Boolean(runner.drive?.playing);
     if (app.store.version !== seen || (live && now - panelsAt > 100)) {
       seen = app.store.version;
       panelsAt = now;

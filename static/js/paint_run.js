@@ -8,7 +8,8 @@ import { samplePath, tracePath } from "./localpath.js";
 import { COLORS } from "./palette.js";
 import { toScreen, toWorld } from "./view.js";
 
-export const FLASH_MS = 900;
+export const FLASH_MS = 700;
+const MAX_FLASHES = 6;
 
 export function paintRun(ctx, cam, state) {
   const run = state.run;
@@ -58,7 +59,7 @@ function paintSamples(ctx, cam, run) {
 
 function paintFlashes(ctx, cam, run, robot, now) {
   // A rejection that is the latest event stays until the next one (paused, stepping, scrubbing).
-  const live = run.flashes.filter((f) => now - f.t < FLASH_MS || f.ev === run.lastEvent);
+  const live = run.flashes.filter((f) => now - f.t < FLASH_MS || f.ev === run.lastEvent).slice(-MAX_FLASHES);
   live.forEach((f, i) => {
     const a = f.ev === run.lastEvent ? 1 : 1 - (now - f.t) / FLASH_MS;
     ctx.globalAlpha = Math.max(0, a);

@@ -200,7 +200,8 @@ export class Runner {
         clearTimeout(this.stopTimer);
         break;
       case "error": {
-        const where = msg.loc && msg.loc.length ? ` (${msg.loc.filter((p) => p !== "body").join(".")})` : "";
+        const loc = (msg.loc ?? []).filter((p) => p !== "body").join(".");
+        const where = loc && !String(msg.message).includes(loc) ? ` (${loc})` : "";
         this.app.message(`the server refused the run${where}: ${msg.message}`, "error");
         if (run && !run.received && (this.state.mode === "planning" || this.state.mode === "paused")) {
           this.stream.close();
