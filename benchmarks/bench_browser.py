@@ -1,10 +1,11 @@
 """Frame times of the applet while a 20,000-node run streams into it (not a test).
 
 Serves the app (in a second process, niced so that the planner's CPU use disturbs the browser
-less on a small machine), opens it in headless Chromium with RRT on maze_holonomic whose goal is walled in
-(so the run only ends at max_nodes), streams at full speed and records requestAnimationFrame
-timestamps in the page. Then pans and zooms over the finished tree. Prints the median and the
-longest frame of each phase.
+less on a small machine), opens it in headless Chromium with RRT on maze_holonomic whose goal is
+walled in (so the run only ends at max_nodes), streams at full speed and records
+requestAnimationFrame timestamps in the page, the applet's own work per frame and long tasks.
+Then pans and zooms over the finished tree. Prints the median and the longest frame of each
+phase.
 
     .venv/bin/python benchmarks/bench_browser.py [--nodes 20000] [--range 0.5] [--nice 10]
 """
@@ -34,10 +35,13 @@ RECORDER = """() => {
   window.__longTasks = [];
   window.__work0 = window.pathviz.frameWork.length;
   try {
-    new PerformanceObserver((l) => { for (const e of l.getEntries()) window.__longTasks.push(e.duration); })
-      .observe({ type: "longtask" });
+    new PerformanceObserver((l) => {
+      for (const e of l.getEntries()) window.__longTasks.push(e.duration);
+    }).observe({ type: "longtask" });
   } catch (e) { /* not supported */ }
-  const loop = (t) => { if (window.__gen === gen) { frames.push(t); requestAnimationFrame(loop); } };
+  const loop = (t) => {
+    if (window.__gen === gen) { frames.push(t); requestAnimationFrame(loop); }
+  };
   requestAnimationFrame(loop);
 }"""
 STOP = """() => { window.__gen++; return {frames: window.__frames, longTasks: window.__longTasks,
@@ -110,23 +114,22 @@ def main() -> int:
             browser = pw.chromium.launch(executable_path=CHROMIUM, args=ARGS)
             page = browser.new_page(viewport={"width": 1280, "height": 720})
             page.on("pageerror", lambda e: sys.stderr.write(f"page error: {e}\n"))
-            page.add_init_script(f"localStorage.setItem('pathviz.session.v1', {json.dumps(json.dumps(session))})")
+            saved = json.dumps(json.dumps(session))
+            page.add_init_script(f"localStorage.setItem('pathviz.session.v1', {saved})")
             page.goto(base + "/")
             page.wait_for_selector("#applet[data-ready=true]")
             page.wait_for_function("() => window.pathviz.validation !== null")
             page.evaluate(RECORDER)
             t0 = time.perf_counter()
             page.click("[data-command=run]")
-            page.wait_for_function("() => window.pathviz.mode !== 'planning' && window.pathviz.mode !== 'paused'",
-                                   timeout=600_000, polling=500)
+            page.wait_for_function(
+                "() => !['planning', 'paused'].includes(window.pathviz.mode)",
+                timeout=600_000, polling=500)
             if page.evaluate("() => window.pathviz.mode") != "done":
-                sys.stderr.write(f"the run did not start: {page.evaluate('() => window.pathviz.message')}\n")
+                message = page.evaluate("() => window.pathviz.message")
+                sys.stderr.write(f"the run did not start: {message}\n")
                 return 1
-            try:
-                page.wait_for_function("() => window.pathviz.layerComplete", timeout=60_000)
-            except Exception:
-                sys.stderr.write(page.evaluate("() => JSON.stringify({d: pathviz.layerEdges, n: pathviz.nodeCount, e: pathviz.edgeCount, c: pathviz.layerComplete, r: pathviz.received, a: pathviz.applied, m: pathviz.mode})") + "\n")
-                raise
+            page.wait_for_function("() => window.pathviz.layerComplete", timeout=60_000)
             wall = time.perf_counter() - t0
             stream = page.evaluate(STOP)
             nodes = page.evaluate("() => window.pathviz.nodeCount")

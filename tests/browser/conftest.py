@@ -108,7 +108,8 @@ class Applet:
             self.page.wait_for_function(
                 f"() => {{ const p = window.pathviz; return {condition}; }}", timeout=timeout)
         except Exception as exc:
-            raise AssertionError(f"timed out waiting for {condition}; page: {self.snapshot()}") from exc
+            state = self.snapshot()
+            raise AssertionError(f"timed out waiting for {condition}; page: {state}") from exc
 
     def snapshot(self) -> dict[str, Any]:
         return self.page.evaluate("""() => { const p = window.pathviz; return p && {

@@ -18,9 +18,8 @@ def test_rrt_connect_on_reeds_shepp_finds_a_path_with_reversals(applet):
     assert applet.get("nodeCount") >= 2
     assert applet.get("result.status") == "solved"
     assert "solved" in applet.get("statusText")
-    segments = applet.page.evaluate(
-        "() => window.pathviz.stats && document.querySelector('[data-stat=path_length]').textContent")
-    assert segments.endswith(" m")
+    shown = applet.page.locator("[data-stat=path_length]").inner_text()
+    assert shown == f"{applet.get('pathLength'):.2f} m"
     applet.wait("p.layerComplete")
     applet.screenshot("run-reeds-shepp")
 
