@@ -221,6 +221,8 @@ async function boot() {
     get speed() { return app.state.speed; },
     get runState() { return app.state.runState; },
     get received() { return app.state.run ? app.state.run.received : 0; },
+    /** A copy of the run's event log (as received). */
+    get events() { return app.state.run ? app.state.run.events.slice() : []; },
     get applied() { return app.state.run ? app.state.run.cursor : 0; },
     get nodeCount() { return app.state.run ? app.state.run.counts.nodes : 0; },
     get edgeCount() { return app.state.run ? app.state.run.counts.edges : 0; },

@@ -150,3 +150,31 @@ def test_roadmap_and_expansion_are_drawn(applet, planner, example):
     applet.page.keyboard.press("b")  # bounding volumes
     applet.wait("p.layerComplete")
     applet.screenshot(f"run-{planner}-overlays")
+
+
+def test_edges_are_redrawn_exactly_from_their_segments(applet):
+    """Tracing every local path of a Reeds-Shepp run from its segments lands on its end pose."""
+    applet.open_example("maze_reeds_shepp")
+    applet.choose_planner("rrt")
+    applet.set_param("max_nodes", 150)
+    applet.set_param("goal_bias", 0)
+    applet.set_speed(None)
+    applet.command("run")
+    applet.wait("p.mode === 'done'", timeout=30_000)
+    worst = applet.page.evaluate("""async () => {
+        const { segmentStarts, cuspPoints } = await import("/static/js/localpath.js");
+        const paths = window.pathviz.events.filter((e) => e.path).map((e) => e.path);
+        let worst = 0, reverse = 0, cusps = 0;
+        for (const p of paths) {
+            const end = segmentStarts(p).at(-1);
+            const dth = Math.atan2(Math.sin(end[2] - p.end[2]), Math.cos(end[2] - p.end[2]));
+            const dxy = Math.hypot(end[0] - p.end[0], end[1] - p.end[1]);
+            worst = Math.max(worst, dxy, Math.abs(dth));
+            reverse += p.segments.some((s) => s.direction < 0);
+            cusps += cuspPoints(p).length;
+        }
+        return { worst, count: paths.length, reverse, cusps };
+    }""")
+    assert worst["count"] > 50
+    assert worst["reverse"] > 0 and worst["cusps"] > 0  # Reeds-Shepp paths drive backwards too
+    assert worst["worst"] < 1e-6
