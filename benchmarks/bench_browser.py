@@ -151,15 +151,27 @@ def main() -> int:
             page.wait_for_function("() => window.pathviz.layerComplete", timeout=60_000)
             page.wait_for_timeout(300)
             view = page.evaluate(STOP)
+
+            # Scrub the replay over the whole tree (view fitted again): back to a quarter,
+            # forwards to three quarters, then the end.
+            page.keyboard.press("f")
+            page.wait_for_function("() => window.pathviz.layerComplete", timeout=60_000)
+            page.evaluate(RECORDER)
+            scrub = page.locator("#scrub")
+            for frac in (0.25, 0.75, 1.0):
+                scrub.fill(str(int(frac * events)))
+                page.wait_for_function("() => window.pathviz.layerComplete", timeout=60_000)
+            page.wait_for_timeout(200)
+            seek = page.evaluate(STOP)
             browser.close()
     finally:
         server.terminate()
         server.wait(timeout=10)
 
-    s, v = summary(stream), summary(view)
+    s, v, k = summary(stream), summary(view), summary(seek)
     out = sys.stdout
     out.write(f"run: {nodes} nodes, {edges} edges, {events} events in {wall:.1f} s\n")
-    for name, r in (("while streaming", s), ("pan and zoom", v)):
+    for name, r in (("while streaming", s), ("pan and zoom", v), ("scrubbing the replay", k)):
         out.write(f"{name}: {r['frames']} frames at {r['fps']:.0f} fps; frame interval median "
                   f"{r['median_ms']:.1f} ms, p99 {r['p99_ms']:.1f} ms, max {r['max_ms']:.1f} ms "
                   f"({r['over_50ms']} over 50 ms); applet work per frame median "

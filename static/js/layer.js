@@ -73,9 +73,11 @@ export class EdgeLayer {
     this.rebuilding = false;
   }
 
-  /** True when the shown bitmap holds every applied edge for the current camera. */
-  get complete() {
-    return !this.rebuilding && this.front.run !== null && this.front.drawn === this.front.run.items.length;
+  /** True when the shown bitmap holds every applied edge of `run` as seen by `camera`. */
+  completeFor(run, camera) {
+    const f = this.front;
+    return !this.rebuilding && run !== null && f.run === run && f.revision === run.revision
+      && f.key === cameraKey(camera) && f.drawn === run.items.length;
   }
 
   /**

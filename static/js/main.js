@@ -197,8 +197,9 @@ async function boot() {
       seen = app.store.version;
       panelsAt = now;
       panels.render(st, runner, app.history);
-      robotForm.render(st.scenario);
-      plannerForm.render(st.settings, st.mode === "planning" || st.mode === "paused");
+      const running = st.mode === "planning" || st.mode === "paused";
+      robotForm.render(st.scenario, running);
+      plannerForm.render(st.settings, running);
     }
     work[frames++ % work.length] = performance.now() - t0;
     requestAnimationFrame(frame);
@@ -236,7 +237,7 @@ async function boot() {
     get message() { return app.state.message ? { ...app.state.message } : null; },
     get replaying() { return runner.playback.replaying; },
     get driving() { return Boolean(runner.drive && runner.drive.playing); },
-    get layerComplete() { return layer.complete; },
+    get layerComplete() { return layer.completeFor(app.state.run, app.camera); },
     get layerEdges() { return layer.front.drawn; },
     get scenarioId() { return app.state.scenarioId; },
     get shareUrl() { return app.state.share?.url ?? null; },

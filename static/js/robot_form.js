@@ -51,15 +51,21 @@ export class RobotForm {
     this.fields = {};
   }
 
-  render(sc) {
+  /** Show the scenario's robot, poses and bounds; `locked` disables the fields (during runs). */
+  render(sc, locked = false) {
     const shape = describeFootprint(sc.robot.footprint);
     const key = `${sc.robot.model}|${shape.shape}|${Boolean(sc.robot.trailer)}`;
     if (key !== this.key) this.build(sc, shape, key);
     else this.update(sc, shape);
+    if (locked !== this.locked) {
+      this.locked = locked;
+      this.el.querySelectorAll("input, select").forEach((e) => { e.disabled = locked; });
+    }
   }
 
   build(sc, shape, key) {
     this.key = key;
+    this.locked = false;
     this.el.replaceChildren();
     this.fields = {};
     const robot = sc.robot;
