@@ -137,3 +137,20 @@ def test_download_and_upload_scenario_file(applet, tmp_path):
     applet.wait("p.message && p.message.level === 'error'")
     expect(applet.page.locator("#toast")).to_contain_text("bounds")
     assert applet.get("obstacleCount") == 3
+
+
+def test_trailer_hitch_angle_is_set_by_dragging_its_handle(applet):
+    applet.open_example("trailer_loading_bay")
+    start = applet.get("scenario.start")
+    assert len(start) == 4 and start[3] == 0
+    handle = applet.page.evaluate("""async () => {
+        const { hitchHandle } = await import("/static/js/handles.js");
+        const p = window.pathviz;
+        return hitchHandle(p.scenario.robot, p.scenario.start, p.camera.scale);
+    }""")
+    # Swing the trailer's far end sideways: the hitch angle follows, within the jack-knife limit.
+    applet.drag_world((handle[0], handle[1]), (handle[0], handle[1] + 2.5))
+    hitch = applet.get("scenario.start")[3]
+    limit = applet.get("scenario.robot.trailer.max_hitch_angle")
+    assert 0.3 < abs(hitch) <= limit + 1e-9
+    applet.screenshot("editing-trailer-hitch")
