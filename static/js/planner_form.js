@@ -29,6 +29,7 @@ export class PlannerForm {
   }
 
   render(settings, locked = false) {
+    if (!this.planners.length) return;
     if (settings.planner !== this.key) this.build(settings);
     for (const [name, f] of Object.entries(this.fields)) {
       if (name === "seed") f.set(settings.seed);

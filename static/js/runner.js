@@ -37,6 +37,10 @@ export class Runner {
     if (st.mode === "drawing") this.app.cancelDraft();
     if (!this.store.can("run")) return false;
     const planner = this.planner();
+    if (!planner) {
+      this.app.message("no planners available: the server's list of planners could not be read", "error");
+      return false;
+    }
     const params = paramsFor(planner, st.settings.params);
     this.playback.stopReplay();
     this.drive = null;
