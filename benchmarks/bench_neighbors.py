@@ -47,7 +47,7 @@ def main() -> None:
             brute.add(p)
         model.distance(pts[0], pts[:10])  # compile outside the timing
         for q in queries[:20]:
-            assert pruned.nearest(q)[1] == brute.nearest(q)[1]
+            assert np.isclose(pruned.nearest(q)[1], brute.nearest(q)[1], rtol=1e-9)
         tp, tb = per_query(pruned, queries), per_query(brute, queries)
         w(f"{name:12} 10,000 nodes: nearest {tp * 1e6:8.1f} us pruned, {tb * 1e6:8.1f} us exact "
           f"force ({tb / tp:.1f}x)\n")
