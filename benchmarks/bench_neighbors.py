@@ -49,8 +49,8 @@ def main() -> None:
         for q in queries[:20]:
             assert np.isclose(pruned.nearest(q)[1], brute.nearest(q)[1], rtol=1e-9)
         tp, tb = per_query(pruned, queries), per_query(brute, queries)
-        w(f"{name:12} 10,000 nodes: nearest {tp * 1e6:8.1f} us pruned, {tb * 1e6:8.1f} us exact "
-          f"force ({tb / tp:.1f}x)\n")
+        w(f"{name:12} 10,000 nodes: nearest {tp * 1e6:8.1f} us pruned, "
+          f"{tb * 1e6:8.1f} us with all exact distances ({tb / tp:.1f}x)\n")
     sc = parse_scenario({"bounds": [0, 0, 200, 200], "robot": {"model": "reeds_shepp",
                          "footprint": CAR, "turning_radius": 4.0},
                          "start": [5, 5, 0], "goal": [195, 195, 0]})
