@@ -9,6 +9,7 @@ from numpy.typing import NDArray
 
 from pathviz.geometry.angles import angle_diff
 from pathviz.models.base import Pose, Poses, RobotModel
+from pathviz.steering._nearest import HOLONOMIC, car_knn
 from pathviz.steering.base import Kind, LocalPath, Segment
 
 __all__ = ["Holonomic"]
@@ -22,6 +23,14 @@ class Holonomic(RobotModel):
     """
 
     name = "holonomic"
+
+    def searcher(self, into: bool):  # type: ignore[no-untyped-def]
+        w = self.rho
+
+        def search(q, pts, n, k):  # type: ignore[no-untyped-def]
+            return car_knn(HOLONOMIC, q, pts, n, w, k, into)  # a metric: direction is moot
+
+        return search
 
     def distance(self, a: Pose, b: Poses) -> NDArray[np.float64]:
         dxy = np.hypot(b[:, 0] - a[0], b[:, 1] - a[1])

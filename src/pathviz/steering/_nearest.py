@@ -1,6 +1,6 @@
-"""Compiled k-nearest search for car metrics: one pass, exact distances only where they can win.
+"""Compiled k-nearest search: one pass, exact distances only where they can win.
 
-Each pose's lower bound ``max(|dxy|, r |dtheta|)`` is compared with the k-th best exact distance
+For cars, each pose's lower bound ``max(|dxy|, r |dtheta|)`` is compared with the k-th best exact distance
 found so far; only poses whose bound is smaller get their exact Dubins or Reeds-Shepp length.
 """
 
@@ -15,14 +15,17 @@ from pathviz.steering._dubins_words import dubins_solve
 from pathviz.steering._jit import jit, local_goal, wrap_pi
 from pathviz.steering._rs_words import rs_solve
 
-__all__ = ["car_knn", "DUBINS", "REEDS_SHEPP"]
+__all__ = ["car_knn", "DUBINS", "REEDS_SHEPP", "HOLONOMIC"]
 
 DUBINS = 0
 REEDS_SHEPP = 1
+HOLONOMIC = 2  # |dxy| + radius * |dtheta|: ``radius`` is then the rotation weight
 
 
 @jit
 def _exact(word: int, a: NDArray[np.float64], b: NDArray[np.float64], radius: float) -> float:
+    if word == HOLONOMIC:
+        return math.hypot(b[0] - a[0], b[1] - a[1]) + radius * abs(wrap_pi(b[2] - a[2]))
     x, y, phi = local_goal(a[0], a[1], math.cos(a[2]), math.sin(a[2]), a[2], b[0], b[1], b[2],
                            1.0 / radius)
     if word == DUBINS:
