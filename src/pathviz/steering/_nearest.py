@@ -1,7 +1,8 @@
 """Compiled k-nearest search: one pass, exact distances only where they can win.
 
-For cars, each pose's lower bound ``max(|dxy|, r |dtheta|)`` is compared with the k-th best exact distance
-found so far; only poses whose bound is smaller get their exact Dubins or Reeds-Shepp length.
+For cars, each pose's lower bound ``max(|dxy|, r |dtheta|)`` is compared with the k-th best exact
+distance found so far; only poses whose bound is smaller get their exact Dubins or Reeds-Shepp
+length. Holonomic robots use the same loop with their own (cheap) metric.
 """
 
 from __future__ import annotations
