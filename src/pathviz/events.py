@@ -46,7 +46,7 @@ class TreeId(IntEnum):
 
 
 def _pose(p: NDArray[np.float64]) -> list[float]:
-    return [float(v) for v in p]
+    return p.tolist()  # type: ignore[no-any-return]
 
 
 @dataclass(frozen=True, slots=True)
@@ -175,7 +175,7 @@ class SolutionFound(Event):
     def to_dict(self) -> dict[str, Any]:
         return {"type": self.type, "length": self.length, "cost": self.cost,
                 "raw_length": self.raw_length, "segments": [p.to_dict() for p in self.paths],
-                "poses": [_pose(p) for p in self.poses]}
+                "poses": self.poses.tolist()}
 
 
 @dataclass(frozen=True, slots=True)

@@ -202,8 +202,8 @@ class LocalPath:
 
     def to_dict(self) -> dict[str, Any]:
         return {
-            "start": [float(v) for v in self.start],
-            "end": [float(v) for v in self.end],
+            "start": self.start.tolist(),
+            "end": self.end.tolist(),
             "word": self.word,
             "radius": self.radius,
             "length": self.length,
