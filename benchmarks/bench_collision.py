@@ -13,6 +13,7 @@ seed) and prints median wall and CPU time. The machine may be shared: both clock
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import statistics
 import subprocess
@@ -149,6 +150,30 @@ def part_compile() -> None:
             sys.stdout.write(f"{label}: {out}\n")
 
 
+def part_batch(repeat: int) -> None:
+    """A batch of 100 poses against 100 single-pose calls, same poses, same checker."""
+    w = sys.stdout.write
+    w("is_free: one batch of 100 random poses vs 100 calls of one pose\n")
+    for name in ("maze_holonomic", "maze_diff_drive", "maze_reeds_shepp"):
+        s = setup(load_example(name), "rrt")
+        checker = s.space.checker
+        poses = s.space.model.sample_uniform(np.random.default_rng(0), checker.bounds, 100)
+        checker.is_free(poses)
+        batch = single = math.inf
+        for _ in range(repeat):
+            t0 = time.perf_counter()
+            for _ in range(50):
+                checker.is_free(poses)
+            batch = min(batch, (time.perf_counter() - t0) / 50)
+            t0 = time.perf_counter()
+            for p in poses:
+                checker.is_free(p[None, :])
+            single = min(single, time.perf_counter() - t0)
+        w(f"{name:26} batch {batch * 1e6:7.1f} us, singles {single * 1e6:7.1f} us "
+          f"({single / batch:.0f}x)\n")
+    w("\n")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--motions", type=int, default=400)
@@ -161,6 +186,7 @@ def main() -> None:
         part_compile()
         return
     np.seterr(all="ignore")
+    part_batch(args.repeat)
     part_motions(args.motions, args.repeat)
     if not args.skip_plan:
         part_plan(args.seeds)
