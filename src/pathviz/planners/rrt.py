@@ -40,8 +40,7 @@ class RRT(Planner):
                     return tree.paths_from_root(new)
                 continue
             # A new node close to the goal tries the goal straight away.
-            goal_path = space.steer(tree.pose(new), problem.goal)
-            if goal_path is not None and goal_path.cost <= self.p["range"]:
+            if space.distance(tree.pose(new), problem.goal[None, :])[0] <= self.p["range"]:
                 result, last = yield from self.extend(space, tree, problem.goal, near=new)
                 if result is Extend.REACHED:
                     return tree.paths_from_root(last)
