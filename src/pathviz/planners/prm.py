@@ -5,7 +5,8 @@ high-dimensional configuration spaces", 1996; seed Algorithms 3.1 (roadmap) and 
 For robots whose motions cannot be reversed (Dubins cars) the roadmap is a directed graph: every
 edge is a local path checked in its own direction. The roadmap is kept on the planner, so further
 queries (:meth:`PRM.query`) reuse it. When a query fails the roadmap grows by another batch of
-samples (the seed's "repeat the first phase"), until the budget ends.
+samples (the seed's "repeat the first phase": ``samples`` at first, later a quarter of the
+roadmap), until the budget ends.
 """
 
 from __future__ import annotations
@@ -66,8 +67,9 @@ class PRM(Planner):
     label = "PRM"
     summary = "Roadmap of random free poses, each joined to its k nearest; A* from start to goal."
     multi_query = True
-    params = (Param("samples", int, 100, 2, 100_000,
-                    "Free poses added to the roadmap before each query attempt"),
+    params = (Param("samples", int, 25, 2, 100_000,
+                    "Free poses added before the first query attempt (later: a quarter of the "
+                    "roadmap, at least this many)"),
               Param("neighbors", int, 10, 1, 100,
                     "Nearest nodes each node tries to connect to (k)"),
               Param("max_edge", float, 1000.0, 0.05, 10_000.0,
@@ -102,7 +104,9 @@ class PRM(Planner):
         rm = self.roadmap
         assert rm is not None
         first = len(rm)
-        for pose in space.sample_free(self.p["samples"]):
+        # Small batches first, so easy queries end early; then a quarter of the roadmap at a time,
+        # so the queries' cost stays proportional to the roadmap's growth.
+        for pose in space.sample_free(max(self.p["samples"], first // 4)):
             if self.stop_reason(term) is not None:
                 return
             self.iterations += 1
