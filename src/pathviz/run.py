@@ -114,23 +114,29 @@ class Result:
     solution: SolutionFound | None
     events: list[Event] = field(default_factory=list)
     elapsed_s: float = 0.0
+    truncated: bool = False  # more events happened than were kept
 
     @property
     def solved(self) -> bool:
         return self.finished.status is Status.SOLVED
 
 
-def collect(events: Iterator[Event], keep: bool = False) -> Result:
-    """Drain an event stream into a :class:`Result`."""
+def collect(events: Iterator[Event], keep: bool = False, max_kept: int | None = None) -> Result:
+    """Drain an event stream into a :class:`Result`, keeping the events (the first ``max_kept``)
+    when asked."""
     t0 = time.perf_counter()
     kept: list[Event] = []
     solution = None
     last: Event | None = None
+    dropped = False
     for ev in events:
         if keep:
-            kept.append(ev)
+            if max_kept is None or len(kept) < max_kept:
+                kept.append(ev)
+            else:
+                dropped = True
         if isinstance(ev, SolutionFound):
             solution = ev
         last = ev
     assert isinstance(last, Finished)
-    return Result(last, solution, kept, time.perf_counter() - t0)
+    return Result(last, solution, kept, time.perf_counter() - t0, dropped)

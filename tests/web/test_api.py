@@ -234,3 +234,15 @@ def test_openapi_documents_the_api(client):
     assert "cdn" not in page.text.lower() and "https://" not in page.text
     assert client.get("/_docs/swagger-ui-bundle.js").status_code == 200
     assert client.get("/_docs/swagger-ui.css").status_code == 200
+
+
+def test_include_tree_is_bounded(monkeypatch, client, open_scene):
+    from pathviz.web import planning
+
+    monkeypatch.setattr(planning, "MAX_TREE_EVENTS", 50)
+    body = {"scenario": open_scene, "planner": "rrt", "params": {"max_nodes": 200}, "seed": 1,
+            "include_tree": True}
+    r = client.post("/api/plan", json=body)
+    assert r.status_code == 200
+    doc = r.json()
+    assert len(doc["tree"]) == 50 and doc["tree_truncated"] is True

@@ -76,12 +76,16 @@ def prepare(body: PlanSettings, settings: Any, max_seconds: float | None = None)
     return Job(scenario, cls.name, params, body.seed)
 
 
+MAX_TREE_EVENTS = 100_000  # events returned with include_tree: bounds the response's memory
+
+
 def plan_once(job: Job, term: Termination, include_tree: bool = False,
               gate: ComputeGate | None = None) -> dict[str, Any]:
     """Run ``job`` to its end (blocking) and summarise it as a PlanResponse body."""
     try:
         events = job.events(term)
-        result = collect(iter(gate.gated(events) if gate else events), keep=include_tree)
+        result = collect(iter(gate.gated(events) if gate else events), keep=include_tree,
+                         max_kept=MAX_TREE_EVENTS)
     except ScenarioError as exc:
         raise InputError.from_scenario(exc) from None
     fin = result.finished
@@ -91,7 +95,8 @@ def plan_once(job: Job, term: Termination, include_tree: bool = False,
         solution.pop("type")
     return {"solved": result.solved, "status": fin.status.value, "reason": fin.reason,
             "stats": fin.stats.to_dict(), "solution": solution,
-            "tree": [ev.to_dict() for ev in result.events] if include_tree else None}
+            "tree": [ev.to_dict() for ev in result.events] if include_tree else None,
+            "tree_truncated": result.truncated}
 
 
 def _reason(checker: CollisionChecker, model: RobotModel, pose: list[float]) -> str | None:

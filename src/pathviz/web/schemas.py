@@ -88,7 +88,9 @@ class PlanResponse(BaseModel):
     stats: dict[str, Any]
     solution: Solution | None
     tree: list[dict[str, Any]] | None = Field(
-        default=None, description="All events, if include_tree")
+        default=None, description="All events, if include_tree (at most the first 100,000)")
+    tree_truncated: bool = Field(default=False,
+                                 description="The run had more events than `tree` holds")
 
 
 class ErrorItem(BaseModel):
