@@ -1,6 +1,7 @@
 import math
 
 import numpy as np
+import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
@@ -72,3 +73,27 @@ def test_to_dict_round_numbers():
     d = three_part(1, 2, 3).to_dict()
     assert [s["kind"] for s in d["segments"]] == ["L", "S", "R"]
     assert math.isclose(d["length"], 6.0)
+
+
+@given(lengths, lengths, lengths)
+def test_reversed_sweeps_the_same_poses_backwards(d1, d2, d3):
+    p = three_part(d1, d2, d3, dirs=(1, -1, 1))
+    back = p.reversed()
+    assert np.array_equal(back.start, p.end) and np.array_equal(back.end, p.start)
+    assert np.allclose(integrate(back)[:2], p.start[:2], atol=1e-9)
+    fwd, rev = p.sample(0.05, 1.0), back.sample(0.05, 1.0)[::-1]
+    assert fwd.shape == rev.shape
+    assert np.allclose(fwd[:, :2], rev[:, :2], atol=1e-9)
+    assert np.allclose(np.cos(fwd[:, 2]), np.cos(rev[:, 2]), atol=1e-9)
+    assert back.cost == pytest.approx(p.cost, rel=1e-12) and back.cusps == p.cusps
+
+
+def test_reversed_holonomic_and_spin():
+    from pathviz.models.holonomic import Holonomic
+
+    m = Holonomic(np.array([[0.5, 0.0], [0.0, 0.5], [-0.5, 0.0]]))
+    p = m.steer(np.array([0.0, 0.0, 0.0]), np.array([3.0, 4.0, 2.0]))
+    back = p.reversed()
+    assert np.allclose(integrate(back), [0.0, 0.0, 0.0], atol=1e-12)
+    s = LocalPath(np.zeros(3), np.array([0, 0, 1.0]), (spin(1.0),), rotation_weight=0.5)
+    assert s.reversed().segments[0].turn == -1.0

@@ -27,7 +27,10 @@ from pathviz.steering.base import LocalPath
 
 __all__ = ["PRM", "Roadmap"]
 
-Edges = dict[int, dict[int, LocalPath]]
+# out[a][b] = (cost, checked): the edge a -> b, checked in that direction or (False) the exact
+# reverse of the checked edge b -> a. Paths are steered again when a solution uses them, so the
+# roadmap holds no local paths (a 50,000-node roadmap would otherwise hold millions).
+Edges = dict[int, dict[int, tuple[float, bool]]]
 
 
 class Roadmap:
@@ -55,11 +58,10 @@ class Roadmap:
         return i
 
     def link(self, a: int, b: int, path: LocalPath) -> None:
-        self.out[a][b] = path
-        if self.space.symmetric:
-            # A reversible robot can drive the same motion backwards at the same cost; the edge
-            # is steered in its own direction when a path uses it (see PRM._edge).
-            self.out[b][a] = path
+        self.out[a][b] = (path.cost, True)
+        if self.space.symmetric and a not in self.out[b]:
+            # A reversible robot can drive the same motion backwards at the same cost.
+            self.out[b][a] = (path.cost, False)
 
 
 class PRM(Planner):
@@ -187,12 +189,15 @@ class PRM(Planner):
 
     @staticmethod
     def _edge(space: PlanningSpace, rm: Roadmap, a: int, b: int) -> LocalPath:
-        path = rm.out[a][b]
-        if np.array_equal(path.start, rm.nn.poses[a]):
+        """The checked local path of edge a -> b (steering is deterministic)."""
+        _, checked = rm.out[a][b]
+        if checked:
+            path = space.steer(rm.nn.poses[a], rm.nn.poses[b])
+            assert path is not None
             return path
-        steered = space.steer(rm.nn.poses[a], rm.nn.poses[b])  # reverse of a reversible edge
-        assert steered is not None
-        return steered
+        back = space.steer(rm.nn.poses[b], rm.nn.poses[a])
+        assert back is not None
+        return back.reversed()
 
     @staticmethod
     def _astar(space: PlanningSpace, rm: Roadmap, starts: dict[int, LocalPath],
@@ -216,8 +221,8 @@ class PRM(Planner):
             done.add(u)
             if u in goals and gc + goals[u].cost < best:
                 best, best_node = gc + goals[u].cost, u
-            for v, p in rm.out[u].items():
-                ng = gc + p.cost
+            for v, (cost, _) in rm.out[u].items():
+                ng = gc + cost
                 if ng < g.get(v, np.inf):
                     g[v] = ng
                     parent[v] = u

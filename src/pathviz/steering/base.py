@@ -190,6 +190,23 @@ class LocalPath:
         segs = ([_scale(self.segments[i], 1.0 - f)] if f < 1 else []) + list(self.segments[i + 1 :])
         return replace(self, start=start, segments=tuple(segs))
 
+    def reversed(self) -> LocalPath:
+        """The same motion driven backwards in time, from ``end`` to ``start``.
+
+        Each segment is traversed the other way (direction and turn negated, in reverse order),
+        so the robot sweeps exactly the same poses: valid for robots that may reverse.
+        """
+        segs = []
+        for sg in reversed(self.segments):
+            if sg.kind is Kind.FREE:
+                course = (sg.course or 0.0) + math.pi
+                segs.append(replace(sg, turn=-sg.turn, course=_wrap1(course)))
+            elif sg.kind is Kind.SPIN:
+                segs.append(replace(sg, turn=-sg.turn))
+            else:
+                segs.append(replace(sg, direction=-sg.direction, turn=-sg.turn))
+        return replace(self, start=self.end.copy(), end=self.start.copy(), segments=tuple(segs))
+
     def pieces(self, step: float) -> list[tuple[int, NDArray[np.float64]]]:
         """Per segment: its direction and its (K, 2) positions every ``step`` metres or finer."""
         out = []
