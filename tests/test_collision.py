@@ -1,11 +1,18 @@
+import math
+
 import numpy as np
 import pytest
 import shapely
+from hypothesis import assume, given
+from hypothesis import strategies as st
 
 from helpers import box, scene
+from pathviz import _collide
 from pathviz.collision import BOUNDS, CollisionChecker
 from pathviz.models import build_model
+from pathviz.models.holonomic import Holonomic
 from pathviz.run import setup
+from pathviz.scenario import example_names, load_example
 
 UNIT = [[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]]
 
@@ -100,15 +107,6 @@ def test_cspace_obstacles_are_grown_by_the_radius():
 
 # -- the compiled kernel ----------------------------------------------------------------------
 
-import math  # noqa: E402
-
-from hypothesis import assume, given  # noqa: E402
-from hypothesis import strategies as st  # noqa: E402
-
-from pathviz import _collide  # noqa: E402
-from pathviz.models.holonomic import Holonomic  # noqa: E402
-from pathviz.scenario import example_names, load_example  # noqa: E402
-
 CAR = [[-0.8, -0.9], [3.2, -0.9], [3.2, 0.9], [-0.8, 0.9]]
 DISC16 = [[0.6 * math.cos(k * math.pi / 8), 0.6 * math.sin(k * math.pi / 8)] for k in range(16)]
 ELL = [[-0.5, -0.5], [1.5, -0.5], [1.5, 0.0], [0.0, 0.0], [0.0, 1.5], [-0.5, 1.5]]
@@ -120,7 +118,10 @@ SCENES = {
     "u_star": [U_SHAPE, STAR, box(1, 7.5, 2, 8.5)],
     "u_inside": [U_SHAPE, box(4.6, 5.0, 5.4, 5.4), box(0, 0, 10, 0.3)],
 }
-FOOTPRINTS = {"car": CAR, "disc16": DISC16, "ell": ELL, "unit": UNIT}
+# A thin bar: its inscribed disc is smaller than half a grid cell, so the grid's "certainly
+# colliding" region comes from shrinking the obstacles (the case with reflex-corner arcs).
+THIN = [[-0.1, -0.03], [2.0, -0.03], [2.0, 0.03], [-0.1, 0.03]]
+FOOTPRINTS = {"car": CAR, "disc16": DISC16, "ell": ELL, "unit": UNIT, "thin": THIN}
 
 
 def reference_hits(bounds, obstacles, world):

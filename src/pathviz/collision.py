@@ -188,8 +188,12 @@ class CollisionChecker:
         self.safe = ~shapely.intersects_xy(grown, gx.ravel(), gy.ravel()).reshape(nx, ny)
         depth = self.cover.inner_radius - half - 1e-9
         if self.cover.inner_radius > 0:
-            # Buffer polygons lie inside the true offset (chords cut arcs), so a centre inside
-            # them is truly within ``depth`` of an obstacle (or inside one, for depth < 0).
+            # Growing (depth > 0): the buffer's chords lie inside the true offset, so a centre
+            # inside it is truly within ``depth`` of an obstacle. Shrinking (depth < 0): the
+            # arcs about reflex corners bulge into the shrunk region and their chords would cut
+            # outside it, so shrink by |depth| / cos(pi / 16): its chords stay |depth| deep.
+            if depth < 0:
+                depth /= math.cos(math.pi / 16)
             core = shapely.buffer(union, depth, quad_segs=4) if depth else union
             if not core.is_empty:
                 shapely.prepare(core)
