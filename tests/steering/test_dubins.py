@@ -8,11 +8,10 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from ompl import base as ob
 
-from pathviz.steering.base import Kind, LocalPath
+from car_cases import assert_reaches, ompl_lengths, pose_pairs, wrapped
 from pathviz.steering.dubins import dubins_distance, dubins_lower_bound, dubins_path
-
-ob = pytest.importorskip("ompl.base")
 
 RADII = (0.05, 0.4, 1.0, 3.7)
 REL = 1e-6
@@ -20,77 +19,6 @@ ABS = 1e-7
 SNAP = 2e-12
 """Lengths may differ from the exact ones by ~1e-12 r: arcs and offsets below 1e-12 r are zero."""
 WORDS = {"LSL", "RSR", "LSR", "RSL", "LRL", "RLR"}
-
-
-# -- helpers ---------------------------------------------------------------------------------
-def integrate(path: LocalPath) -> np.ndarray:
-    """The pose reached by chaining the segments' motions from ``path.start`` (own formulas)."""
-    x, y, th = (float(v) for v in path.start[:3])
-    r = path.radius
-    for seg in path.segments:
-        s = seg.direction * seg.length
-        if seg.kind is Kind.STRAIGHT:
-            assert seg.turn == 0.0
-            x, y = x + s * math.cos(th), y + s * math.sin(th)
-            continue
-        side = 1.0 if seg.kind is Kind.LEFT else -1.0
-        assert seg.kind in (Kind.LEFT, Kind.RIGHT)
-        assert seg.turn == pytest.approx(side * s / r, rel=1e-12, abs=1e-15)
-        th1 = th + side * s / r
-        x += side * r * (math.sin(th1) - math.sin(th))
-        y -= side * r * (math.cos(th1) - math.cos(th))
-        th = th1
-    return np.array([x, y, th])
-
-
-def wrapped(a: float) -> float:
-    return (a + math.pi) % (2 * math.pi) - math.pi
-
-
-def assert_reaches(path: LocalPath, goal: np.ndarray) -> None:
-    end = integrate(path)
-    assert math.hypot(end[0] - goal[0], end[1] - goal[1]) <= 1e-9 * max(path.radius, 1.0)
-    assert abs(wrapped(end[2] - goal[2])) <= 1e-9
-
-
-def ompl_lengths(radius: float, q0: np.ndarray, q1: np.ndarray) -> np.ndarray:
-    space = ob.DubinsStateSpace(radius, False)  # the one-way length, not the symmetrised one
-    a, b = space.allocState(), space.allocState()
-    out = np.empty(len(q0))
-    for i in range(len(q0)):
-        a.setX(q0[i, 0]), a.setY(q0[i, 1]), a.setYaw(q0[i, 2])
-        b.setX(q1[i, 0]), b.setY(q1[i, 1]), b.setYaw(q1[i, 2])
-        out[i] = space.distance(a, b)
-    return out
-
-
-def pose_pairs(rng: np.random.Generator, radius: float, n: int) -> tuple[np.ndarray, np.ndarray]:
-    """``n`` pose pairs: 7/12 uniform at scales from 0.01 r to 100 r, 5/12 degenerate.
-
-    The degenerate kinds are the same pose, the same position with another heading, goals on the
-    start's line of travel (ahead or behind), goals beside the start at distances where word
-    families meet, and goals within 1e-7 r of the start.
-    """
-    k = n // 12
-
-    def poses(m: int, spread: float) -> np.ndarray:
-        return np.column_stack([rng.uniform(-spread, spread, (m, 2)), rng.uniform(-7, 7, m)])
-
-    q0 = poses(12 * k, 5 * radius)
-    scales = np.repeat([0.01, 0.1, 0.5, 1.0, 2.0, 5.0, 100.0], k)[:, None] * [1.0, 1.0, 0.0]
-    uniform = q0[: 7 * k] + poses(7 * k, 1.0) * (scales + [0.0, 0.0, 1.0])
-    same, other, along, side, tiny = (q0[(7 + j) * k : (8 + j) * k].copy() for j in range(5))
-    other[:, 2] += rng.choice([np.pi, -np.pi, np.pi / 2, 2 * np.pi, 1e-7, 3.0], k)
-    d = rng.choice([1e-9, 1e-5, 0.3, 2.0, 40.0], k) * radius * rng.choice([-1.0, 1.0], k)
-    along[:, 0] += d * np.cos(along[:, 2])
-    along[:, 1] += d * np.sin(along[:, 2])
-    along[:, 2] += rng.choice([0.0, np.pi, -2 * np.pi, 4 * np.pi], k)
-    d = rng.choice([1.0, 2.0, 4.0, 2 * math.sqrt(5), 6.0], k) * radius * rng.choice([-1, 1], k)
-    side[:, 0] -= d * np.sin(side[:, 2])
-    side[:, 1] += d * np.cos(side[:, 2])
-    side[:, 2] += rng.choice([0.0, np.pi, np.pi / 2], k)
-    tiny += rng.normal(0.0, 1e-7 * radius, tiny.shape)
-    return q0, np.concatenate([uniform, same, other, along, side, tiny])
 
 
 # -- OMPL oracle -----------------------------------------------------------------------------
@@ -108,7 +36,7 @@ def test_lengths_match_ompl(radius: float) -> None:
     rng = np.random.default_rng(int(radius * 1000) + 1)
     q0, q1 = pose_pairs(rng, radius, 3000)
     mine = np.array([dubins_distance(q0[i], q1[i : i + 1], radius)[0] for i in range(len(q0))])
-    ref = ompl_lengths(radius, q0, q1)
+    ref = ompl_lengths(ob.DubinsStateSpace(radius, False), q0, q1)  # one-way length
     tol = REL * ref + ABS * radius
     euclid = np.hypot(*(q1[:, :2] - q0[:, :2]).T)
     longer = np.flatnonzero(mine > ref + tol)
@@ -137,34 +65,6 @@ def ompl_misses_goal(radius: float, p: np.ndarray, q: np.ndarray, length: float)
     gap = math.hypot(o.getX() - q[0], o.getY() - q[1])
     turn = abs(wrapped(o.getYaw() - q[2]))
     return gap > f * length + 1e-9 * radius or turn > f * length / radius + 1e-9
-
-
-def test_batch_matches_single_path() -> None:
-    rng = np.random.default_rng(8)
-    q0, q1 = pose_pairs(rng, 0.8, 400)
-    for start in q0[:5]:
-        batch = dubins_distance(start, q1, 0.8)
-        single = [dubins_path(start, g, 0.8).length for g in q1[::7]]
-        np.testing.assert_allclose(batch[::7], single, rtol=1e-12, atol=1e-12)
-
-
-def test_large_batches_split_across_threads_agree() -> None:
-    rng = np.random.default_rng(9)
-    q = np.column_stack([rng.uniform(-20, 20, (9000, 2)), rng.uniform(-4, 4, 9000)])
-    whole = dubins_distance(q[0], q, 0.8)  # above the size where batches are split
-    parts = [dubins_distance(q[0], q[i : i + 3000], 0.8) for i in range(0, 9000, 3000)]
-    np.testing.assert_array_equal(whole, np.concatenate(parts))
-
-
-def test_distance_to_itself_is_zero() -> None:
-    rng = np.random.default_rng(4)
-    q = np.column_stack([rng.uniform(-50, 50, (500, 2)), rng.uniform(-20, 20, 500)])
-    for p in q[:50]:
-        assert dubins_distance(p, p[None], 0.7)[0] == 0.0
-        assert dubins_path(p, p, 0.7).segments == ()
-    for p in q:
-        shifted = p + [0.0, 0.0, 2 * np.pi]
-        assert dubins_distance(p, shifted[None], 0.7)[0] <= 1e-12
 
 
 def test_known_values() -> None:
