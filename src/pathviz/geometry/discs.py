@@ -51,7 +51,7 @@ def cover_polygon(points: NDArray[np.float64], max_discs: int = 5) -> Cover:
     --------
     >>> c = cover_polygon(np.array([[-1.0, -1.0], [5.0, -1.0], [5.0, 1.0], [-1.0, 1.0]]))
     >>> len(c.centres), round(c.radius, 3), round(c.inner_radius, 3)
-    (3, 1.414, 1.0)
+    (5, 1.166, 1.0)
     """
     poly = shapely.Polygon(points)
     best: tuple[NDArray[np.float64], float] | None = None
