@@ -36,6 +36,7 @@ import numpy as np
 import shapely
 from numpy.typing import NDArray
 
+from pathviz.geometry.clearance import clearance_grids
 from pathviz.geometry.discs import Cover
 from pathviz.geometry.se2 import transform_points
 
@@ -108,7 +109,8 @@ class CollisionChecker:
         if len(self.geoms):
             shapely.prepare(self.geoms)
         self.tree = shapely.STRtree(self.geoms)
-        self._build_grid(cell)
+        self.cell, self.safe, self.doomed = clearance_grids(self.geoms, self.bounds, self.cover,
+                                                            cell)
         self._kargs: tuple | None = None
         if COMPILED if compiled is None else compiled:
             self._build_kernel_data()
@@ -163,41 +165,6 @@ class CollisionChecker:
             np.arange(len(rings), dtype=np.int64),
         )
         self._no_out = np.zeros(0, dtype=np.int64)
-
-    def _build_grid(self, cell: float | None) -> None:
-        xmin, ymin, xmax, ymax = self.bounds
-        extent = max(xmax - xmin, ymax - ymin)
-        self.cell = float(cell or max(extent / 256.0, self.cover.radius / 4.0, 1e-3))
-        nx = max(1, math.ceil((xmax - xmin) / self.cell))
-        ny = max(1, math.ceil((ymax - ymin) / self.cell))
-        self.safe = np.ones((nx, ny), dtype=bool)
-        self.doomed = np.zeros((nx, ny), dtype=bool)
-        if not len(self.geoms):
-            return
-        cx = xmin + (np.arange(nx) + 0.5) * self.cell
-        cy = ymin + (np.arange(ny) + 0.5) * self.cell
-        gx, gy = np.meshgrid(cx, cy, indexing="ij")
-        half = self.cell * math.sqrt(0.5)
-        union = shapely.union_all(self.geoms)
-        margin = self.cover.radius + half + 1e-9
-        grown = shapely.buffer(union, margin, quad_segs=4)
-        # Vertices of the buffer's arcs lie on the true offset curve and its chords fall inside it:
-        # pad by the chord's sagitta so the polygon contains the whole grown obstacle.
-        grown = shapely.buffer(grown, margin * (1 - math.cos(math.pi / 16)), quad_segs=1)
-        shapely.prepare(grown)
-        self.safe = ~shapely.intersects_xy(grown, gx.ravel(), gy.ravel()).reshape(nx, ny)
-        depth = self.cover.inner_radius - half - 1e-9
-        if self.cover.inner_radius > 0:
-            # Growing (depth > 0): the buffer's chords lie inside the true offset, so a centre
-            # inside it is truly within ``depth`` of an obstacle. Shrinking (depth < 0): the
-            # arcs about reflex corners bulge into the shrunk region and their chords would cut
-            # outside it, so shrink by |depth| / cos(pi / 16): its chords stay |depth| deep.
-            if depth < 0:
-                depth /= math.cos(math.pi / 16)
-            core = shapely.buffer(union, depth, quad_segs=4) if depth else union
-            if not core.is_empty:
-                shapely.prepare(core)
-                self.doomed = shapely.intersects_xy(core, gx.ravel(), gy.ravel()).reshape(nx, ny)
 
     def _hits(self, poses: NDArray[np.float64]) -> NDArray[np.int64]:
         """Per pose: -2 free, -1 outside the bounds, -3 colliding, else the obstacle touched."""
