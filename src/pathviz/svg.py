@@ -34,9 +34,10 @@ def _path(path: LocalPath, colour: str, width: float, step: float) -> list[str]:
     return out
 
 
-def _cusps(path: LocalPath) -> NDArray[np.float64]:
+def _cusps(paths: Iterable[LocalPath]) -> NDArray[np.float64]:
+    """Where the driving direction changes, within a local path or where two meet."""
     pts = []
-    pieces = [(d, p) for d, p in path.pieces(1e9) if len(p)]
+    pieces = [(d, p) for path in paths for d, p in path.pieces(1e9) if len(p)]
     for (d0, p0), (d1, _) in zip(pieces, pieces[1:], strict=False):
         if d0 != d1:
             pts.append(p0[-1])
@@ -73,18 +74,53 @@ def render_svg(scenario: Scenario, events: Iterable[Event], footprints: list[NDA
                         f'fill="{REJECT}" fill-opacity="0.6"/>')
         elif isinstance(ev, SolutionFound):
             solution = ev
+    reach = max(float(np.max(np.abs(fp))) for fp in footprints) * 1.3
     for pose, colour in ((scenario.start, START), (scenario.goal, GOAL)):
         for fp in footprints:
             pts = transform_points(np.array([pose], dtype=float), fp)[0]
             body.append(_poly(np.vstack([pts, pts[:1]]), fill=colour, fill_opacity="0.35",
                               stroke=colour, stroke_width=f"{1.5 * u:.3f}"))
+        tip = (pose[0] + reach * np.cos(pose[2]), pose[1] + reach * np.sin(pose[2]))
+        body.append(_poly(np.array([pose[:2], tip]), fill="none", stroke=colour,
+                          stroke_width=f"{2 * u:.3f}"))  # heading
+        body.append(f'<circle cx="{tip[0]:.3f}" cy="{tip[1]:.3f}" r="{2.5 * u:.3f}" '
+                    f'fill="{colour}"/>')
     if solution is not None:
         for p in solution.paths:
             body += _path(p, PATH, 3 * u, step)
-            for c in _cusps(p):
-                body.append(f'<circle cx="{c[0]:.3f}" cy="{c[1]:.3f}" r="{5 * u:.3f}" fill="none" '
-                            f'stroke="#000" stroke-width="{1.5 * u:.3f}"/>')
+        for c in _cusps(solution.paths):
+            body.append(f'<circle cx="{c[0]:.3f}" cy="{c[1]:.3f}" r="{5 * u:.3f}" fill="none" '
+                        f'stroke="#000" stroke-width="{1.5 * u:.3f}"/>')
     title = escape(f"{scenario.name}: {scenario.description}")
-    return (f'<svg xmlns="http://www.w3.org/2000/svg" width="{width_px}" height="{height_px}" '
-            f'viewBox="{xmin} {-ymax} {w} {h}">\n<title>{title}</title>\n'
-            f'<g transform="scale(1,-1)">\n' + "\n".join(body) + "\n</g>\n</svg>\n")
+    px = w / width_px  # metres per pixel
+    strip = _LEGEND_PX * px
+    return (f'<svg xmlns="http://www.w3.org/2000/svg" width="{width_px + _LEGEND_PX}" '
+            f'height="{height_px}" viewBox="{xmin} {-ymax} {w + strip} {h}">\n'
+            f'<title>{title}</title>\n<g transform="scale(1,-1)">\n' + "\n".join(body)
+            + "\n</g>\n" + _legend(xmax, -ymax, px) + "</svg>\n")
+
+
+_LEGEND_PX = 120
+
+
+def _legend(x: float, y: float, u: float) -> str:
+    """Key in a strip right of the scene, ``u`` metres per pixel (outside the flipped group, so
+    the text reads upright)."""
+    rows = [(TREE_COLOURS[TreeId.START], "start tree", ""), (TREE_COLOURS[TreeId.GOAL],
+            "goal tree", ""), (TREE_COLOURS[TreeId.ROADMAP], "roadmap", ""),
+            (PATH, "path", ""), (PATH, "reverse", f"{9 * u:.3f},{6 * u:.3f}")]
+    size, out = 12 * u, [f'<rect x="{x:.3f}" y="{y:.3f}" width="{_LEGEND_PX * u:.3f}" '
+                         f'height="100%" fill="#fff"/>']
+    for i, (colour, label, dash) in enumerate(rows):
+        yy = y + (14 + 16 * i) * u
+        dashes = f' stroke-dasharray="{dash}"' if dash else ""
+        out.append(f'<line x1="{x + 8 * u:.3f}" y1="{yy:.3f}" x2="{x + 26 * u:.3f}" '
+                   f'y2="{yy:.3f}" stroke="{colour}" stroke-width="{3 * u:.3f}"{dashes}/>')  # noqa: E501
+        out.append(f'<text x="{x + 30 * u:.3f}" y="{yy + 3 * u:.3f}" font-size="{size:.3f}" '
+                   f'font-family="sans-serif">{label}</text>')
+    yy = y + (14 + 16 * len(rows)) * u
+    out.append(f'<circle cx="{x + 17 * u:.3f}" cy="{yy:.3f}" r="{4 * u:.3f}" fill="none" '
+               f'stroke="#000" stroke-width="{1.5 * u:.3f}"/>')
+    out.append(f'<text x="{x + 30 * u:.3f}" y="{yy + 3 * u:.3f}" font-size="{size:.3f}" '
+               f'font-family="sans-serif">cusp</text>')
+    return "\n".join(out) + "\n"
