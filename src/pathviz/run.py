@@ -103,7 +103,10 @@ def run_setup(s: Setup) -> Iterator[Event]:
 def _solution(s: Setup, raw: list) -> SolutionFound:
     from pathviz.planners.base import solution_event
 
-    return solution_event(s.space, raw, s.planner.p["shortcut"])
+    # Shortcutting shares the run's budget: it ends on a stop request or when the time is up.
+    term = s.term
+    return solution_event(s.space, raw, s.planner.p["shortcut"],
+                          stop=lambda: term.cancel.is_set() or term.elapsed() >= term.time_limit_s)
 
 
 @dataclass(slots=True)

@@ -148,3 +148,15 @@ def test_planner_params_are_checked():
 def test_dubins_dead_end_has_no_path(planner):
     r = collect(plan(load_example("dead_end_uturn_dubins"), planner, {"max_nodes": 400}, seed=0))
     assert r.finished.status is Status.NO_PATH and r.solution is None
+
+
+def test_shortcut_shortens_and_honours_its_stop():
+    from pathviz.planners.base import shortcut
+
+    s = setup(load_example("open_holonomic"), "rrt")
+    pts = [np.array([2.0, 2.0, 0.0]), np.array([3.0, 3.0, 0.0]), np.array([4.0, 2.0, 0.0]),
+           np.array([5.0, 2.5, 0.0])]
+    raw = [s.space.steer(a, b) for a, b in zip(pts, pts[1:], strict=False)]
+    short = shortcut(s.space, raw)
+    assert len(short) == 1 and sum(p.cost for p in short) < sum(p.cost for p in raw)
+    assert shortcut(s.space, raw, stop=lambda: True) == raw

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from collections.abc import Generator, Mapping
+from collections.abc import Callable, Generator, Mapping
 from enum import Enum
 from typing import Any, ClassVar
 
@@ -112,8 +112,12 @@ class Planner(ABC):
         return EdgeRejected(tree.id, node, path, where, hit.obstacle, b)
 
 
-def shortcut(space: PlanningSpace, paths: list[LocalPath], max_tries: int = 300) -> list[LocalPath]:
-    """Greedy shortcutting: from each waypoint jump to the farthest later one reachable for less."""
+def shortcut(space: PlanningSpace, paths: list[LocalPath], max_tries: int = 300,
+             stop: Callable[[], bool] = lambda: False) -> list[LocalPath]:
+    """Greedy shortcutting: from each waypoint jump to the farthest later one reachable for less.
+
+    At most ``max_tries`` candidate motions are checked, and none once ``stop()`` is true.
+    """
     if len(paths) < 2:
         return paths
     points = [paths[0].start] + [p.end for p in paths]
@@ -123,7 +127,7 @@ def shortcut(space: PlanningSpace, paths: list[LocalPath], max_tries: int = 300)
     while i < last:
         j_next, best = i + 1, paths[i]
         for j in range(last, i + 1, -1):
-            if tries >= max_tries:
+            if tries >= max_tries or stop():
                 break
             tries += 1
             cand = space.steer(points[i], points[j])
@@ -137,9 +141,10 @@ def shortcut(space: PlanningSpace, paths: list[LocalPath], max_tries: int = 300)
     return out
 
 
-def solution_event(space: PlanningSpace, raw: list[LocalPath], do_shortcut: bool) -> SolutionFound:
+def solution_event(space: PlanningSpace, raw: list[LocalPath], do_shortcut: bool,
+                   stop: Callable[[], bool] = lambda: False) -> SolutionFound:
     raw_len = float(sum(p.length for p in raw))
-    paths = shortcut(space, raw) if do_shortcut else raw
+    paths = shortcut(space, raw, stop=stop) if do_shortcut else raw
     poses = [space.sample_path(p) for p in paths]
     sampled = (np.concatenate([poses[0]] + [s[1:] for s in poses[1:]]) if poses
                else np.empty((0, 3)))
