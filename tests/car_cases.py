@@ -7,6 +7,7 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import strategies as st
 
 from pathviz.steering.base import Kind, LocalPath
 
@@ -79,3 +80,11 @@ def pose_pairs(rng: np.random.Generator, radius: float, n: int) -> tuple[np.ndar
     side[:, 2] += rng.choice([0.0, np.pi, np.pi / 2], k)
     tiny += rng.normal(0.0, 1e-7 * radius, tiny.shape)
     return q0, np.concatenate([uniform, same, other, along, side, tiny])
+
+
+# Hypothesis strategies for poses (any heading range) and radii.
+coord = st.floats(-30.0, 30.0, allow_nan=False)
+heading = st.floats(-20.0, 20.0, allow_nan=False)
+pose = st.tuples(coord, coord, heading).map(np.array)
+radius_st = st.sampled_from([0.2, 1.0, 2.5, 10.0])
+near = st.tuples(st.floats(-3, 3), st.floats(-3, 3), heading).map(np.array)

@@ -10,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from ompl import base as ob
 
-from car_cases import assert_reaches, ompl_lengths, pose_pairs, wrapped
+from car_cases import assert_reaches, near, ompl_lengths, pose, pose_pairs, radius_st, wrapped
 from pathviz.steering.dubins import dubins_distance, dubins_lower_bound, dubins_path
 
 RADII = (0.05, 0.4, 1.0, 3.7)
@@ -101,11 +101,6 @@ def test_words_occur() -> None:
 
 
 # -- properties ------------------------------------------------------------------------------
-coord = st.floats(-30.0, 30.0, allow_nan=False)
-heading = st.floats(-20.0, 20.0, allow_nan=False)
-pose = st.tuples(coord, coord, heading).map(np.array)
-radius_st = st.sampled_from([0.2, 1.0, 2.5, 10.0])
-near = st.tuples(st.floats(-3, 3), st.floats(-3, 3), heading).map(np.array)
 
 
 @settings(max_examples=300, deadline=None)
