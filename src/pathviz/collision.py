@@ -92,17 +92,17 @@ class CollisionChecker:
     place : function mapping poses (N, dim) to a list of world outlines, each (N, M, 2).
     rho : radius of a circle about the pose's reference point containing every outline, metres.
     cover : body-frame discs covering the outline and one inside it (default: the circle of
-        radius ``rho`` and the disc of radius ``inner`` about the reference point).
+        radius ``rho`` about the reference point, and no inner disc).
     """
 
     def __init__(self, bounds, obstacles, place, rho: float, cell: float | None = None,
-                 inner: float = 0.0, cover: Cover | None = None,
+                 cover: Cover | None = None,
                  compiled: bool | None = None) -> None:
         self.bounds = np.asarray(bounds, dtype=np.float64)
         self.obstacles = [np.asarray(o, dtype=np.float64) for o in obstacles]
         self.place = place
         self.rho = float(rho)
-        self.cover = cover or Cover(np.zeros((1, 2)), self.rho, np.zeros(2), float(inner))
+        self.cover = cover or Cover(np.zeros((1, 2)), self.rho, np.zeros(2), 0.0)
         self._disc_points = np.vstack([self.cover.centres, self.cover.inner_centre[None, :]])
         self.checks = 0
         self.geoms = np.array([shapely.Polygon(o) for o in self.obstacles], dtype=object)

@@ -83,11 +83,3 @@ class LinearNeighbors:
         dd = np.concatenate((d_first, self.distance(q, pts[rest]) if rest.size else rest * 0.0))
         sel = np.lexsort((ii, dd))[:k]
         return ii[sel], dd[sel]
-
-    def within(self, q: NDArray[np.float64], radius: float) -> NDArray[np.int64]:
-        """Indices of the poses at distance <= ``radius``."""
-        pts = self.active
-        cand = np.flatnonzero(self.bound(q, pts) <= radius)
-        if cand.size == 0:
-            return cand
-        return cand[self.distance(q, pts[cand]) <= radius]

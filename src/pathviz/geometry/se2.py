@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["transform_points", "circumscribed_radius", "inscribed_radius"]
+__all__ = ["transform_points", "circumscribed_radius"]
 
 
 def transform_points(poses: NDArray[np.float64], points: NDArray[np.float64]
@@ -39,19 +39,3 @@ def circumscribed_radius(points: NDArray[np.float64]) -> float:
     """
     return float(np.max(np.hypot(points[:, 0], points[:, 1])))
 
-
-def inscribed_radius(points: NDArray[np.float64]) -> float:
-    """Radius of the largest disc about the origin inside the polygon ``points``; 0 if outside.
-
-    Examples
-    --------
-    >>> inscribed_radius(np.array([[-1.0, -2.0], [3.0, -2.0], [3.0, 2.0], [-1.0, 2.0]]))
-    1.0
-    """
-    import shapely
-
-    poly = shapely.Polygon(points)
-    origin = shapely.Point(0.0, 0.0)
-    if not poly.contains(origin):
-        return 0.0
-    return float(poly.exterior.distance(origin))
