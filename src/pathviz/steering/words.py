@@ -4,7 +4,8 @@
 :func:`~pathviz.steering.reeds_shepp.reeds_shepp_path` keep only the shortest word and skip the
 others as early as they can. Here each word is solved on its own, in closed form, so a lesson can
 show all six Dubins words and all 48 Reeds-Shepp words with their lengths. The formulas are those
-of Reeds and Shepp (1990), section 8 (8.1-8.11), in the goal frame scaled to radius 1; the other
+of Reeds and Shepp (1990), section 8 (8.1-8.11), in the goal frame scaled to radius 1
+(:mod:`pathviz.steering._rs_formulas`); the other
 words follow by the paper's symmetries: *time flip* (goal (-x, y, -phi), every length negated),
 *reflection* (goal (x, -y, -phi), L and R swapped) and *backwards* (goal (x cos phi + y sin phi, x
 sin phi - y cos phi, phi), segments reversed). A word's name spells each segment's letter and
@@ -17,13 +18,14 @@ pose pair, and so is one whose segments would not arrive at the goal
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterator
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from pathviz.steering._jit import as_pose, check_radius, local_goal
+from pathviz.steering._rs_formulas import BASES, Values, polar, pos_wrap
 from pathviz.steering.base import Kind, LocalPath, Segment, arc, reaching, straight
 
 __all__ = ["Word", "DUBINS_FAMILIES", "RS_FAMILIES", "dubins_words", "reeds_shepp_words"]
@@ -33,9 +35,7 @@ RS_FAMILIES = ("C|C|C", "CC|C", "C|CC", "CSC", "CC_b|C_bC", "C|C_bC_b|C", "C|C_p
                "CSC_pi/2|C", "C|C_pi/2SC_pi/2|C")
 """The nine groups of Reeds and Shepp (1990) as the seed lists them (3.3.2)."""
 
-_TOL = 1e-10  # slack (radius units) of the sign tests on segment lengths
 _DROP = 1e-14
-_HALF = 0.5 * math.pi
 _SWAP = {"L": "R", "R": "L", "S": "S"}
 
 
@@ -56,135 +56,6 @@ class Word:
         return 0 if self.path is None else self.path.cusps
 
 
-def _pi_wrap(a: float) -> float:
-    """``a`` modulo 2 pi in (-pi, pi]."""
-    r = math.fmod(a, 2 * math.pi)
-    if r <= -math.pi:
-        r += 2 * math.pi
-    elif r > math.pi:
-        r -= 2 * math.pi
-    return r
-
-
-def _pos_wrap(a: float) -> float:
-    """``a`` modulo 2 pi in [0, 2 pi)."""
-    r = math.fmod(a, 2 * math.pi)
-    return r + 2 * math.pi if r < 0 else r
-
-
-def _polar(x: float, y: float) -> tuple[float, float]:
-    return math.hypot(x, y), math.atan2(y, x)
-
-
-# -- the eight base formulas of Reeds and Shepp (1990), section 8 -------------------------------
-# Each returns the signed segment lengths (positive forwards) of a left-first word, or None.
-Values = tuple[float, ...]
-
-
-def _lsl(x: float, y: float, phi: float) -> Values | None:  # 8.1
-    u, t = _polar(x - math.sin(phi), y - 1 + math.cos(phi))
-    v = _pi_wrap(phi - t)
-    return (t, u, v) if t >= -_TOL and v >= -_TOL else None
-
-
-def _lsr(x: float, y: float, phi: float) -> Values | None:  # 8.2
-    rho, theta = _polar(x + math.sin(phi), y - 1 - math.cos(phi))
-    if rho * rho < 4:
-        return None
-    u = math.sqrt(rho * rho - 4)
-    t = _pi_wrap(theta + math.atan2(2, u))
-    v = _pi_wrap(t - phi)
-    return (t, u, v) if t >= -_TOL and v >= -_TOL else None
-
-
-def _lrl(x: float, y: float, phi: float) -> Values | None:  # 8.3, 8.4 (any sign of v)
-    rho, theta = _polar(x - math.sin(phi), y - 1 + math.cos(phi))
-    if rho > 4:
-        return None
-    u = -2 * math.asin(rho / 4)
-    t = _pi_wrap(theta + u / 2 + math.pi)
-    v = _pi_wrap(phi - t + u)
-    return (t, u, v) if t >= -_TOL and u <= _TOL else None
-
-
-def _tau_omega(u: float, v: float, xi: float, eta: float, phi: float) -> tuple[float, float]:
-    delta = _pi_wrap(u - v)
-    a = math.sin(u) - math.sin(delta)
-    b = math.cos(u) - math.cos(delta) - 1
-    t1 = math.atan2(eta * a - xi * b, xi * a + eta * b)
-    t2 = 2 * (math.cos(delta) - math.cos(v) - math.cos(u)) + 3
-    tau = _pi_wrap(t1 + math.pi) if t2 < 0 else _pi_wrap(t1)
-    return tau, _pi_wrap(tau - u + v - phi)
-
-
-def _lrlr_in(x: float, y: float, phi: float) -> Values | None:  # 8.7: L+ R+u | L-u R-
-    xi, eta = x + math.sin(phi), y - 1 - math.cos(phi)
-    c = (2 + math.hypot(xi, eta)) / 4
-    if c > 1:
-        return None
-    u = math.acos(c)
-    t, v = _tau_omega(u, -u, xi, eta, phi)
-    return (t, u, -u, v) if t >= -_TOL and v <= _TOL else None
-
-
-def _lrlr_out(x: float, y: float, phi: float) -> Values | None:  # 8.8: L+ | R-u L-u | R+
-    xi, eta = x + math.sin(phi), y - 1 - math.cos(phi)
-    c = (20 - xi * xi - eta * eta) / 16
-    if not -1 <= c <= 1:
-        return None
-    u = -math.acos(c)
-    t, v = _tau_omega(u, u, xi, eta, phi)
-    return (t, u, u, v) if t >= -_TOL and v >= -_TOL else None
-
-
-def _lrsl(x: float, y: float, phi: float) -> Values | None:  # 8.9: L+ | R-(pi/2) S- L-
-    rho, theta = _polar(x - math.sin(phi), y - 1 + math.cos(phi))
-    if rho < 2:
-        return None
-    r = math.sqrt(rho * rho - 4)
-    u = 2 - r
-    t = _pi_wrap(theta + math.atan2(r, -2))
-    v = _pi_wrap(phi - _HALF - t)
-    return (t, -_HALF, u, v) if t >= -_TOL and u <= _TOL and v <= _TOL else None
-
-
-def _lrsr(x: float, y: float, phi: float) -> Values | None:  # 8.10: L+ | R-(pi/2) S- R-
-    rho, t = _polar(-(y - 1 - math.cos(phi)), x + math.sin(phi))
-    if rho < 2:
-        return None
-    u = 2 - rho
-    v = _pi_wrap(t + _HALF - phi)
-    return (t, -_HALF, u, v) if t >= -_TOL and u <= _TOL and v <= _TOL else None
-
-
-def _lrslr(x: float, y: float, phi: float) -> Values | None:  # 8.11: L+ | R-(pi/2) S- L-(pi/2) | R+
-    xi, eta = x + math.sin(phi), y - 1 - math.cos(phi)
-    rho = math.hypot(xi, eta)
-    if rho < 2:
-        return None
-    u = 4 - math.sqrt(rho * rho - 4)
-    if u > _TOL:
-        return None
-    t = _pi_wrap(math.atan2((4 - u) * xi - 2 * eta, -2 * xi + (u - 4) * eta))
-    v = _pi_wrap(t - phi)
-    return (t, -_HALF, u, -_HALF, v) if t >= -_TOL and v >= -_TOL else None
-
-
-Solver = Callable[[float, float, float], "Values | None"]
-# (solver, letters, nominal driving directions (0: the sign of the last length), family, whether
-# the word is also solved backwards)
-_BASES: tuple[tuple[Solver, str, tuple[int, ...], str, bool], ...] = (
-    (_lrl, "LRL", (1, -1, 0), "", True),
-    (_lsl, "LSL", (1, 1, 1), "CSC", False),
-    (_lsr, "LSR", (1, 1, 1), "CSC", False),
-    (_lrlr_in, "LRLR", (1, 1, -1, -1), "CC_b|C_bC", False),
-    (_lrlr_out, "LRLR", (1, -1, -1, 1), "C|C_bC_b|C", False),
-    (_lrsl, "LRSL", (1, -1, -1, -1), "C|C_pi/2SC", True),
-    (_lrsr, "LRSR", (1, -1, -1, -1), "C|C_pi/2SC", True),
-    (_lrslr, "LRSLR", (1, -1, -1, -1, 1), "C|C_pi/2SC_pi/2|C", False),
-)
-
-
 def _ccc_family(signs: tuple[int, ...]) -> str:
     a, b, c = signs
     if a != b and b != c:
@@ -194,7 +65,7 @@ def _ccc_family(signs: tuple[int, ...]) -> str:
 
 def _variants() -> Iterator[tuple[int, bool, bool, bool, str, tuple[int, ...], str]]:
     """Every (base, backwards, flipped, reflected) with its letters, directions and family."""
-    for k, (_, letters, signs, family, backwards) in enumerate(_BASES):
+    for k, (_, letters, signs, family, backwards) in enumerate(BASES):
         for back in (False, True) if backwards else (False,):
             for flip in (False, True):
                 for mirror in (False, True):
@@ -267,7 +138,7 @@ def reeds_shepp_words(q0: ArrayLike, q1: ArrayLike, radius: float) -> list[Word]
     for k, back, flip, mirror, letters, dirs, _ in _variants():
         gx, gy = (xb, yb) if back else (x, y)
         gp = -phi if flip != mirror else phi
-        vals = _BASES[k][0](-gx if flip else gx, -gy if mirror else gy, gp)
+        vals = BASES[k][0](-gx if flip else gx, -gy if mirror else gy, gp)
         if vals is None:
             continue
         if flip:
@@ -287,20 +158,20 @@ def _dubins_left(x: float, y: float, phi: float) -> dict[str, Values]:
     """The left-first Dubins words LSL, LSR, LRL in the goal frame (radius 1), when feasible."""
     s, c = math.sin(phi), math.cos(phi)
     out: dict[str, Values] = {}
-    rho_a, th_a = _polar(x - s, y - 1 + c)
-    t = _pos_wrap(th_a)
-    out["LSL"] = (t, rho_a, _pos_wrap(phi - t))
-    rho_b, th_b = _polar(x + s, y - 1 - c)
+    rho_a, th_a = polar(x - s, y - 1 + c)
+    t = pos_wrap(th_a)
+    out["LSL"] = (t, rho_a, pos_wrap(phi - t))
+    rho_b, th_b = polar(x + s, y - 1 - c)
     if rho_b >= 2:
         u = math.sqrt(max(0.0, rho_b * rho_b - 4))
-        t = _pos_wrap(th_b + math.atan2(2, u))
-        out["LSR"] = (t, u, _pos_wrap(t - phi))
+        t = pos_wrap(th_b + math.atan2(2, u))
+        out["LSR"] = (t, u, pos_wrap(t - phi))
     if rho_a <= 4:
         half = math.asin(rho_a / 4)
         tries = []
         for u in (2 * half, 2 * math.pi - 2 * half):
-            t = _pos_wrap(th_a + u / 2)
-            tries.append((t, u, _pos_wrap(phi - t + u)))
+            t = pos_wrap(th_a + u / 2)
+            tries.append((t, u, pos_wrap(phi - t + u)))
         out["LRL"] = min(tries, key=sum)
     return out
 
