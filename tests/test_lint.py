@@ -12,10 +12,10 @@ def run(*args: str) -> subprocess.CompletedProcess[str]:
 
 
 def test_ruff():
-    r = run("ruff", "check", "src", "tests", "benchmarks")
+    r = run("ruff", "check", "src", "tests", "benchmarks", "tools")
     assert r.returncode == 0, r.stdout + r.stderr
 
 
 def test_mypy():
-    r = run("mypy", "src/pathviz", "--ignore-missing-imports")
+    r = run("mypy", "src/pathviz", "tools", "--ignore-missing-imports")
     assert r.returncode == 0, r.stdout + r.stderr
