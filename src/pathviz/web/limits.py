@@ -11,7 +11,7 @@ from pathviz.planners import Planner
 from pathviz.scenario import ScenarioError
 from pathviz.web.settings import Settings
 
-__all__ = ["RunLimiter", "TooManyRuns", "Slot", "capped_params"]
+__all__ = ["RunLimiter", "TooManyRuns", "Slot", "capped_params", "param_caps"]
 
 
 class TooManyRuns(Exception):
@@ -65,8 +65,17 @@ class RunLimiter:
             del self._clients[client]
 
 
+# (planner parameter, the Settings field capping it)
 _CAPS = (("max_nodes", "max_run_nodes"), ("max_iterations", "max_run_iterations"),
          ("time_limit", "max_run_seconds"))
+
+
+def param_caps(settings: Settings, max_seconds: float | None = None) -> dict[str, Any]:
+    """``{parameter: largest value a run may ask for}``; ``max_seconds`` lowers the time cap."""
+    out: dict[str, Any] = {name: getattr(settings, cap_name) for name, cap_name in _CAPS}
+    if max_seconds is not None:
+        out["time_limit"] = min(out["time_limit"], max_seconds)
+    return out
 
 
 def capped_params(planner: type[Planner], params: Mapping[str, Any] | None,
@@ -79,12 +88,9 @@ def capped_params(planner: type[Planner], params: Mapping[str, Any] | None,
     """
     out = dict(params or {})
     declared = {p.name: p for p in planner.params}
-    for name, cap_name in _CAPS:
+    for name, cap in param_caps(settings, max_seconds).items():
         if name not in declared:
             continue
-        cap = getattr(settings, cap_name)
-        if name == "time_limit" and max_seconds is not None:
-            cap = min(cap, max_seconds)
         value = out.get(name)
         if name not in out:
             out[name] = min(declared[name].default, declared[name].kind(cap))

@@ -9,6 +9,7 @@ from fastapi.responses import JSONResponse
 from starlette.concurrency import run_in_threadpool
 
 from pathviz.problem import Termination
+from pathviz.web.caps import LimitsInfo, limits_info
 from pathviz.web.catalog import example_infos, example_json, model_infos, planner_infos
 from pathviz.web.deps import ClientDep, GateDep, LimiterDep, SettingsDep
 from pathviz.web.errors import BUSY_RESPONSES, ERROR_RESPONSES, NOT_FOUND
@@ -42,6 +43,12 @@ async def get_models() -> list[ModelInfo]:
 async def get_planners() -> list[PlannerInfo]:
     """Planners with their declared parameters (type, default, range, unit)."""
     return planner_infos()
+
+
+@router.get("/limits", response_model=LimitsInfo)
+async def get_limits(settings: SettingsDep) -> LimitsInfo:
+    """This server's caps: the largest budget a run may ask for (forms take their ranges here)."""
+    return limits_info(settings)
 
 
 @router.get("/examples", response_model=list[ExampleInfo])
