@@ -35,69 +35,19 @@ import hashlib
 import json
 import os
 import random
-import re
 import shutil
 import sqlite3
 import subprocess
 import sys
 import tempfile
 import time
-import tomllib
 from pathlib import Path
 from typing import Any
 
+from mutation_report import cmd_report, config, print_group, results, say, session_dir
+
 TREE = Path(__file__).resolve().parents[1]
 WORK = Path(tempfile.gettempdir()) / "pathviz-mutation"
-
-# Surviving mutants that cannot change behaviour, by (file, line, column, operator, source line):
-# the reason is printed in the report. Found by reading each survivor (docs/mutation.md). The
-# source line is part of the key, so an entry stops matching when its line is edited.
-EQUIVALENT: dict[tuple[str, int, int, str, str], str] = {
-    ("src/pathviz/collision.py", 181, 54, "core/NumberReplacer",
-     "out[i] = self._shapely_hits(poses[i : i + 1], count=False)[0]"):
-        "one more pose in the slice changes nothing: only the first code is read and checks are"
-        " not counted",
-    ("src/pathviz/collision.py", 172, 45, "core/ReplaceComparisonOperator_NotEq_GtE",
-     "if self._kargs is None or poses.ndim != 2 or poses.shape[1] < 3:"):
-        "every batch then takes the shapely path, which gives the same codes by design (the"
-        " tests hold both to one brute force): only speed differs (benchmarks/bench_collision.py)",
-    ("src/pathviz/collision.py", 293, 35, "core/NumberReplacer",
-     "polys = [shapely.Polygon(o[0]) for o in self.place(poses[i : i + 1])]"):
-        "the outlines of a one-pose batch have one row: o[-1] is o[0]",
-    ("src/pathviz/_collide.py", 44, 61, "core/NumberReplacer",
-     "return 1 if det > 0.0 else (-1 if det < 0.0 else 0)"):
-        "with left < 0 <= right, det = left - right < 0: the final 0 is unreachable",
-    ("src/pathviz/steering/_rs_words.py", 336, 0, "core/RemoveDecorator", "@jit"):
-        "rs_batch is called from Python only (run_batch): uncompiled it calls the compiled"
-        " rs_solve per goal and gives the same lengths, slower (benchmarks/bench_steering.py)",
-    ("src/pathviz/run.py", 140, 34, "core/NumberReplacer",
-     '"name": "warm-up", "bounds": [0, 0, 10, 10], '
-     '"obstacles": [[[4, 4], [6, 4], [6, 6], [4, 6]]],'):
-        "the warm-up scene only makes numba compile the kernels; wider bounds still plan",
-    ("src/pathviz/run.py", 140, 73, "core/NumberReplacer",
-     '"name": "warm-up", "bounds": [0, 0, 10, 10], '
-     '"obstacles": [[[4, 4], [6, 4], [6, 6], [4, 6]]],'):
-        "the warm-up scene only makes numba compile the kernels; another obstacle still plans",
-}
-
-
-def say(text: str) -> None:
-    sys.stdout.write(text + "\n")
-    sys.stdout.flush()
-
-# Survivors left alive on purpose (they count as survived), with the reason.
-ACCEPTED: dict[tuple[str, int, int, str, str], str] = {
-    ("src/pathviz/planners/base.py", 32, 30, "core/NumberReplacer",
-     'RANGE = Param("range", float, 8.0, 0.05, 1000.0,'):
-        "the default range is a tuning choice that nothing specifies: a test would only restate"
-        " the number",
-}
-
-
-def config(tree: Path) -> dict[str, Any]:
-    with open(tree / "pyproject.toml", "rb") as f:
-        return tomllib.load(f)["tool"]["cosmic-ray"]
-
 
 def group_tests(tree: Path, group: dict[str, Any]) -> list[str]:
     """The group's test files (globs resolved in ``tree``) plus its modules, for their doctests."""
@@ -106,9 +56,6 @@ def group_tests(tree: Path, group: dict[str, Any]) -> list[str]:
         tests += sorted(str(p.relative_to(tree)) for p in tree.glob(pattern))
     return tests + list(group["paths"])
 
-
-def session_dir(work: Path, name: str) -> Path:
-    return work / name
 
 
 def digest(path: Path) -> str:
@@ -218,8 +165,20 @@ def cosmic(*args: str, cwd: Path, timeout: float | None = None,
                 (cwd / p).write_bytes(text)
 
 
+def check_imports(tree: Path) -> None:
+    """Stop unless the tests import ``pathviz`` from ``tree/src``: the venv's editable install
+    points at the main checkout, and a mutant there would go untested (and break others' runs)."""
+    env = dict(os.environ, PYTHONPATH=str(tree / "src"))
+    found = subprocess.run([sys.executable, "-c", "import importlib.util as u;"
+                            " print(u.find_spec('pathviz').origin)"], cwd=tree, env=env,
+                           capture_output=True, text=True).stdout.strip()
+    if Path(found).resolve() != (tree / "src" / "pathviz" / "__init__.py").resolve():
+        sys.exit(f"the tests would import pathviz from {found or '?'}, not from {tree}/src")
+
+
 def baseline(tree: Path, work: Path, name: str) -> float:
     """Run the group's tests on the unmutated tree (warms the numba cache); seconds taken."""
+    check_imports(tree)
     t0 = time.perf_counter()
     script = Path(__file__).resolve()
     rc = subprocess.call([sys.executable, str(script), "pytest", name, "--tree", str(tree),
@@ -327,124 +286,6 @@ def cmd_rerun(args: argparse.Namespace) -> int:
         meta["rerun_s"] = round(meta.get("rerun_s", 0.0) + time.perf_counter() - t0, 1)
         (d / "meta.json").write_text(json.dumps(meta, indent=1))
         print_group(work, name, tree)
-    return 0
-
-
-# ---- reports ------------------------------------------------------------------------------------
-
-def results(work: Path, name: str, tree: Path) -> list[dict[str, Any]]:
-    d = session_dir(work, name)
-    con = sqlite3.connect(d / "session.sqlite")
-    rows = con.execute(
-        "select m.job_id, m.module_path, m.operator_name, m.occurrence, m.start_pos_row,"
-        " m.start_pos_col, r.worker_outcome, r.test_outcome, r.output, r.diff"
-        " from mutation_specs m left join work_results r on r.job_id = m.job_id"
-        " where r.worker_outcome is null or r.worker_outcome != 'SKIPPED'").fetchall()
-    con.close()
-    history = json.loads((d / "history.json").read_text()) if (d / "history.json").exists() \
-        else {}
-    out = []
-    for job, path, op, occ, row, col, worker, test, output, diff in rows:
-        line = (tree / path).read_text().splitlines()[row - 1].strip()
-        if worker is None:
-            state = "pending"
-        elif worker != "NORMAL":
-            state = "incompetent" if worker in ("EXCEPTION", "ABNORMAL") else worker.lower()
-        elif test == "SURVIVED":
-            state = "survived"
-        elif test == "INCOMPETENT":
-            state = "incompetent"
-        elif output == "timeout":
-            state = "timeout"
-        else:
-            state = "killed"
-        key = (path, row, col, op, line)
-        failed = re.search(r"^(?:FAILED|ERROR) (\S+)", output or "", re.M)
-        out.append({"job": job, "path": path, "op": op, "occ": occ, "row": row, "col": col,
-                    "failed": failed.group(1) if failed else "",
-                    "state": state, "diff": diff or "", "line": line,
-                    "equivalent": EQUIVALENT.get(key) if state == "survived" else None,
-                    "accepted": ACCEPTED.get(key, ""),
-                    "was_survivor": job in history})
-    return sorted(out, key=lambda r: (r["path"], r["row"], r["col"], r["op"]))
-
-
-def change(diff: str) -> str:
-    """The changed line of a mutant, ``old -> new``."""
-    minus = [ln[1:].strip() for ln in diff.splitlines() if ln.startswith("-") and
-             not ln.startswith("---")]
-    plus = [ln[1:].strip() for ln in diff.splitlines() if ln.startswith("+") and
-            not ln.startswith("+++")]
-    return f"`{' '.join(minus)}` -> `{' '.join(plus)}`"
-
-
-def tally(rows: list[dict[str, Any]]) -> dict[str, int]:
-    t = {k: 0 for k in ("killed", "timeout", "survived", "equivalent", "incompetent", "pending")}
-    for r in rows:
-        t["equivalent" if r["equivalent"] else r["state"]] = \
-            t.get("equivalent" if r["equivalent"] else r["state"], 0) + 1
-    return t
-
-
-def score(t: dict[str, int]) -> tuple[int, int]:
-    """Killed (timeouts included) and non-equivalent mutants that ran."""
-    killed = t["killed"] + t["timeout"]
-    return killed, killed + t["survived"]
-
-
-def print_group(work: Path, name: str, tree: Path) -> None:
-    rows = results(work, name, tree)
-    t = tally(rows)
-    k, n = score(t)
-    meta = json.loads((session_dir(work, name) / "meta.json").read_text())
-    pct = 100.0 * k / n if n else float("nan")
-    say(f"\n{name}: {k}/{n} non-equivalent mutants killed ({pct:.0f}%); "
-          + ", ".join(f"{v} {s}" for s, v in t.items() if v)
-          + f"; sampled {meta['sampled']} of {meta['mutants']}; {meta['exec_s']:.0f} s")
-    for r in rows:
-        if r["state"] == "survived":
-            why = f"  [equivalent: {r['equivalent']}]" if r["equivalent"] else ""
-            say(f"  {r['path']}:{r['row']}:{r['col']} {r['op']} #{r['occ']} "
-                f"{change(r['diff'])}{why}")
-
-
-def markdown(work: Path, tree: Path, names: list[str]) -> str:
-    lines = ["| group | mutants | sampled | killed | timeout | survived | equivalent | score |"
-             " time (run + re-runs) |", "|---|---|---|---|---|---|---|---|---|"]
-    survivors = []
-    for name in names:
-        if not (session_dir(work, name) / "meta.json").exists():
-            continue
-        rows = results(work, name, tree)
-        meta = json.loads((session_dir(work, name) / "meta.json").read_text())
-        t = tally(rows)
-        k, n = score(t)
-        pct = f"{100.0 * k / n:.0f}% ({k}/{n})" if n else "-"
-        lines.append(f"| {name} | {meta['mutants']} | {meta['sampled']} | {t['killed']} |"
-                     f" {t['timeout']} | {t['survived']} | {t['equivalent']} | {pct} |"
-                     f" {meta['exec_s'] / 60:.0f} + {meta.get('rerun_s', 0) / 60:.0f} min |")
-        for r in rows:
-            if r["state"] == "survived" or r["was_survivor"]:
-                status = ("equivalent: " + r["equivalent"] if r["equivalent"] else
-                          f"killed on re-run by `{r['failed'] or r['state']}`"
-                          if r["state"] != "survived" else
-                          "survives" + (": " + r["accepted"] if r["accepted"] else ""))
-                survivors.append(f"| {name} | {r['path']}:{r['row']} | {r['op']} |"
-                                 f" {change(r['diff'])} | {status} |")
-    lines += ["", "| group | where | operator | change | status |", "|---|---|---|---|---|",
-              *survivors]
-    return "\n".join(lines)
-
-
-def cmd_report(args: argparse.Namespace) -> int:
-    tree, work = Path(args.tree), Path(args.work)
-    names = args.groups or list(config(tree)["groups"])
-    if args.markdown:
-        say(markdown(work, tree, names))
-        return 0
-    for name in names:
-        if (session_dir(work, name) / "meta.json").exists():
-            print_group(work, name, tree)
     return 0
 
 
