@@ -5,6 +5,7 @@
 import { api } from "./api.js";
 import { App } from "./app.js";
 import { worldToScreen } from "./camera.js";
+import { compareHref } from "./compare/source.js";
 import { Controller } from "./controller.js";
 import { bindKeys, renderHelp } from "./keys.js";
 import { EdgeLayer } from "./layer.js";
@@ -134,6 +135,10 @@ async function boot() {
     download: () => library.download(),
     upload: () => document.getElementById("upload").click(),
     newScene: () => app.loadScenario({ ...defaultScenario(), robot: app.state.scenario.robot }),
+    compare: () => {
+      app.saveNow();
+      location.assign(compareHref(app.state.scenario, app.state.settings));
+    },
   };
   root.addEventListener("click", (e) => {
     const b = e.target.closest("button");
