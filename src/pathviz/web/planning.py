@@ -16,6 +16,7 @@ from pathviz.problem import Termination
 from pathviz.run import collect, get_planner, plan
 from pathviz.scenario import Scenario, ScenarioError, parse_scenario
 from pathviz.web.gate import ComputeGate
+from pathviz.web.lenient import without_bad_obstacles
 from pathviz.web.limits import capped_params
 from pathviz.web.schemas import PlanSettings
 
@@ -100,35 +101,43 @@ def plan_once(job: Job, term: Termination, include_tree: bool = False,
             "tree_truncated": result.truncated}
 
 
-def _reason(checker: CollisionChecker, model: RobotModel, pose: list[float]) -> str | None:
+def _reason(checker: CollisionChecker, model: RobotModel, pose: list[float],
+            index: list[int] | None = None) -> str | None:
+    """Why ``pose`` is not free; ``index``: the file's index of each obstacle checked."""
     hit = checker.first_collision(model.normalize(np.array(pose, dtype=np.float64))[None, :])
     if hit is None:
         return None
     if hit.obstacle == BOUNDS:
         return "leaves the bounds"
-    return f"collides with obstacle {hit.obstacle}"
+    return f"collides with obstacle {index[hit.obstacle] if index else hit.obstacle}"
 
 
 def validate(data: Any) -> dict[str, Any]:
     """Check a scenario and compute what the applet draws: free start/goal, C-space obstacles."""
+    errors: list[dict[str, Any]] = []
+    index = None
     try:
         sc = parse_scenario(data)
     except ScenarioError as exc:
         if exc.too_large:
             raise InputError.from_scenario(exc, ()) from None
-        return {"valid": False, "errors": error_items(exc, ())}
-    errors: list[dict[str, Any]] = []
+        errors = error_items(exc, ())
+        rest, index, more = without_bad_obstacles(data, exc)  # the rest is still checked
+        errors += more
+        if rest is None:
+            return {"valid": False, "errors": errors}
+        sc = rest
     try:
         model = build_model(sc.robot)
     except ScenarioError as exc:
-        errors = error_items(exc, ())
+        errors += error_items(exc, ())
         if sc.robot.pose_dim != 3:
             return {"valid": False, "errors": errors}
         model = Holonomic(np.array(sc.robot.footprint))  # footprint checks still apply
     checker = CollisionChecker(sc.bounds, sc.obstacles, model.place, model.rho)
     out: dict[str, Any] = {}
     for name in ("start", "goal"):
-        reason = _reason(checker, model, getattr(sc, name))
+        reason = _reason(checker, model, getattr(sc, name), index)
         out[f"{name}_free"] = reason is None
         out[f"{name}_reason"] = reason
         if reason is not None:
