@@ -1,20 +1,26 @@
 // Pointer input on the canvas turned into edits and camera moves: draw polygons by clicks, select,
 // move and reshape obstacles, place start and goal (press = position, drag = heading), drag the
-// heading arrow and the trailer's hitch, pan by dragging empty space, zoom with the wheel.
+// heading arrow and the trailer's hitch, pan by dragging empty space, zoom with the wheel; drag out
+// rectangles (corner to corner) and regular polygons (centre to a vertex). With snapping on (see
+// tools.js) every point placed lands on the grid and moves go in whole grid steps.
 
 import { panBy, screenToWorld, worldToScreen, zoomAt } from "./camera.js";
 import { distanceToSegment, hitchAngleTowards, pointInPolygon, polygonProblem, robotOutlines } from "./geometry.js";
 import { headingTip, hitchHandle } from "./handles.js";
 import { clone, setPose, setVertex, translateObstacle } from "./scene.js";
+import { rectangleFrom, regularPolygon } from "./shapes.js";
+import { t } from "./strings.js";
 
 const CLICK_PX = 5;
 const GRAB_PX = 9;
 
 export class Controller {
-  /** `app` is the applet facade (see app.js): store, camera, edits, messages. */
-  constructor(canvas, app) {
+  /** `app` is the applet facade (see app.js): store, camera, edits, messages; `tools` the
+   * obstacle tools (snapping, adding shapes), optional. */
+  constructor(canvas, app, tools = null) {
     this.canvas = canvas;
     this.app = app;
+    this.tools = tools;
     this.gesture = null;
     canvas.addEventListener("pointerdown", (e) => this.down(e));
     canvas.addEventListener("pointermove", (e) => this.move(e));
@@ -33,6 +39,14 @@ export class Controller {
 
   get state() { return this.app.store.state; }
 
+  snap(w) { return this.tools ? this.tools.snapped(w) : w; }
+
+  /** The rectangle or regular polygon of a shape gesture with its pointer at `w`, or null. */
+  shapeAt(g, w) {
+    const p = this.snap(w);
+    return g.shape === "rect" ? rectangleFrom(g.anchor, p) : regularPolygon(g.anchor, p, this.tools.sides);
+  }
+
   down(e) {
     this.canvas.focus({ preventScroll: true });
     const { s, w } = this.local(e);
@@ -49,11 +63,19 @@ export class Controller {
       this.gesture = { kind: "click", start: s, last: s, moved: false, w };
       return;
     }
+    if ((tool === "rect" || tool === "ngon") && editable && this.tools) {
+      if (tool === "ngon" && this.tools.sidesProblem) {
+        this.app.message(t("msg.sides", this.tools.sidesProblem), "error");
+        return;
+      }
+      this.gesture = { kind: "shape", shape: tool, anchor: this.snap(w), start: s };
+      return;
+    }
     if ((tool === "start" || tool === "goal") && editable) {
       const snapshot = clone(st.scenario);
-      const pose = [w[0], w[1], st.scenario[tool][2]];
-      this.app.change(setPose(st.scenario, tool, pose));
-      this.gesture = { kind: "place", which: tool, origin: w, start: s, snapshot };
+      const at = this.snap(w);
+      this.app.change(setPose(st.scenario, tool, [at[0], at[1], st.scenario[tool][2]]));
+      this.gesture = { kind: "place", which: tool, origin: at, start: s, snapshot };
       return;
     }
     const hit = editable ? this.hitTest(s, w) : null;
@@ -94,10 +116,15 @@ export class Controller {
         }
         break;
       }
+      case "shape": {
+        const pts = this.shapeAt(g, w);
+        this.app.store.set({ draft: { points: pts ?? [g.anchor], hover: null, problem: null } });
+        break;
+      }
       case "robot": {
-        const p = st.scenario[g.which];
-        this.app.change(setPose(st.scenario, g.which, [p[0] + w[0] - g.last[0], p[1] + w[1] - g.last[1], p[2]]));
-        g.last = w;
+        const p0 = g.snapshot[g.which];
+        const at = this.snap([p0[0] + w[0] - g.origin[0], p0[1] + w[1] - g.origin[1]]);
+        this.app.change(setPose(st.scenario, g.which, [at[0], at[1], st.scenario[g.which][2]]));
         break;
       }
       case "hitch": {
@@ -106,12 +133,13 @@ export class Controller {
         this.app.change(setPose(st.scenario, g.which, p));
         break;
       }
-      case "obstacle":
-        this.app.change(translateObstacle(st.scenario, g.index, w[0] - g.last[0], w[1] - g.last[1]));
-        g.last = w;
+      case "obstacle": {
+        const d = this.tools ? this.tools.snappedDelta(w[0] - g.origin[0], w[1] - g.origin[1]) : [w[0] - g.origin[0], w[1] - g.origin[1]];
+        this.app.change(translateObstacle(g.snapshot, g.index, d[0], d[1]));
         break;
+      }
       case "vertex": {
-        const next = setVertex(st.scenario, g.index, g.vertex, w);
+        const next = setVertex(st.scenario, g.index, g.vertex, this.snap(w));
         const problem = polygonProblem(next.obstacles[g.index], true);
         this.app.change(next, { editProblem: problem ? { index: g.index, problem } : null });
         break;
@@ -129,7 +157,15 @@ export class Controller {
     const { s, w } = this.local(e);
     const st = this.state;
     if (g.kind === "click") {
-      this.app.draftClick(w, s);
+      this.app.draftClick(this.snap(w), s);
+      return;
+    }
+    if (g.kind === "shape") {
+      const pts = this.shapeAt(g, w);
+      this.app.store.set({ draft: null });
+      const far = Math.hypot(s[0] - g.start[0], s[1] - g.start[1]) > CLICK_PX;
+      if (pts && far) this.tools.addShape(pts);
+      else this.app.message(t("msg.shape_small", "drag to draw the shape: press at one corner (or the centre) and release at another"), "error");
       return;
     }
     if (g.kind === "pan") return;
@@ -146,6 +182,7 @@ export class Controller {
   cancel() {
     const g = this.gesture;
     this.gesture = null;
+    if (g?.kind === "shape") this.app.store.set({ draft: null });
     if (g?.snapshot) this.app.change(g.snapshot, { editProblem: null });
   }
 
@@ -164,11 +201,11 @@ export class Controller {
       return;
     }
     if (st.tool === "polygon" && st.draft) {
-      this.app.setDraftHover(w);
+      this.app.setDraftHover(this.snap(w));
       this.canvas.style.cursor = this.nearFirstVertex(s) ? "pointer" : "crosshair";
       return;
     }
-    if (st.tool === "start" || st.tool === "goal") { this.canvas.style.cursor = "crosshair"; return; }
+    if (["start", "goal", "rect", "ngon", "polygon"].includes(st.tool)) { this.canvas.style.cursor = "crosshair"; return; }
     const hit = this.app.canEdit() ? this.hitTest(s, w) : null;
     this.canvas.style.cursor = hit ? (hit.kind === "vertex" || hit.kind === "heading" || hit.kind === "hitch" ? "pointer" : "move") : "grab";
   }

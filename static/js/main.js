@@ -8,8 +8,10 @@ import { worldToScreen } from "./camera.js";
 import { compareHref } from "./compare/source.js";
 import { Controller } from "./controller.js";
 import { bindKeys, renderHelp } from "./keys.js";
+import { Exporter } from "./export.js";
 import { EdgeLayer } from "./layer.js";
 import { Library } from "./library.js";
+import { MenuButton } from "./menu.js";
 import { animating } from "./paint_run.js";
 import { Panels } from "./panels.js";
 import { PlannerForm, paramsFor } from "./planner_form.js";
@@ -20,6 +22,7 @@ import { defaultScenario, normalizeScenario, scenarioProblems, setBounds, setPos
 import { loadSession } from "./storage.js";
 import { localize, t } from "./strings.js";
 import { draw } from "./view.js";
+import { Tools } from "./tools.js";
 
 const FALLBACK_MODELS = [{ name: "holonomic" }, { name: "diff_drive" }];
 
@@ -147,6 +150,9 @@ async function boot() {
     else if (b.dataset.tool) app.setTool(b.dataset.tool);
     else if (b.dataset.overlay) app.setOverlay(b.dataset.overlay, !app.state.overlays[b.dataset.overlay]);
   });
+  const tools = new Tools(app, runner, root);
+  const exportMenu = new MenuButton(document.getElementById("export-button"), document.getElementById("export-menu"));
+  Object.assign(commands, tools.commands(), new Exporter(app, canvas, root).commands(), { exportMenu: () => exportMenu.toggle() });
   document.getElementById("upload").addEventListener("change", (e) => {
     const f = e.target.files[0];
     if (f) library.upload(f);
@@ -160,7 +166,7 @@ async function boot() {
   });
   bindKeys(document, commands);
   window.addEventListener("pagehide", () => app.saveNow());
-  new Controller(canvas, app);
+  new Controller(canvas, app, tools);
 
   // Canvas size follows its box, in device pixels.
   const stage = document.getElementById("stage");
@@ -196,6 +202,7 @@ async function boot() {
       if (layer.front.drawn !== before || layer.rebuilding) app.dirty = true;
     }
     if (app.dirty || animating(st.run, now)) {
+    tools.sync();
       app.dirty = false;
       draw(ctx, st, app.camera, layer);
     }

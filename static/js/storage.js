@@ -33,8 +33,12 @@ export function scenarioFile(scenario, settings) {
   return JSON.stringify(out, null, 2);
 }
 
-export function download(filename, text) {
-  const blob = new Blob([text], { type: "application/json" });
+export function download(filename, text, type = "application/json") {
+  saveBlob(filename, new Blob([text], { type }));
+}
+
+/** Offer `blob` as a download named `filename`. */
+export function saveBlob(filename, blob) {
   const url = URL.createObjectURL(blob);
   const a = document.createElement("a");
   a.href = url;
@@ -42,7 +46,7 @@ export function download(filename, text) {
   document.body.appendChild(a);
   a.click();
   a.remove();
-  setTimeout(() => URL.revokeObjectURL(url), 1000);
+  setTimeout(() => URL.revokeObjectURL(url), 10_000);
 }
 
 export function safeFilename(name) {

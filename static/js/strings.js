@@ -108,6 +108,28 @@ export function lang() {
   return code in STRINGS ? code : "en";
 }
 
+    // obstacle tools and export
+    "tool.rect": "▭ Obdélník", "tool.rect.title": "Nakreslit obdélník: táhněte z jednoho rohu do protějšího (Q)",
+    "tool.ngon": "⬡ Pravidelný", "tool.ngon.title": "Nakreslit pravidelný mnohoúhelník: stiskněte ve středu a táhněte k vrcholu (H)",
+    "ngon.sides": "stran", "ngon.sides.title": "Počet stran pravidelného mnohoúhelníku (3 až 24)",
+    "ngon.sides.label": "Počet stran pravidelného mnohoúhelníku",
+    "duplicate": "Duplikovat", "duplicate.title": "Duplikovat vybranou překážku s posunem (Ctrl+D)",
+    "clear_run": "Smazat běh", "clear_run.title": "Smazat stromy a cestu běhu; scéna zůstane",
+    "snap": "Mřížka {step} m", "snap.title": "Přichytávat body k zobrazené mřížce (A); popisek ukazuje její krok",
+    "run.group": "Běh", "export.group": "Export", "export": "Exportovat ▾", "export.title": "Exportovat scénu a běh (E)",
+    "export.svg": "Obrázek (SVG, vektorový)", "export.png": "Obrázek (PNG, plátno)",
+    "export.csv": "Cesta (body trasy v CSV)", "export.video": "Video běhu (WebM)",
+    "msg.shape_added": "překážka {i} přidána", "msg.duplicated": "překážka {j} je kopií překážky {i}",
+    "msg.select_first": "nejdřív vyberte překážku, kterou chcete duplikovat",
+    "msg.shape_small": "tvar nakreslíte tažením: stiskněte v jednom rohu (nebo ve středu) a pusťte v jiném",
+    "msg.sides": "počet stran: celé číslo od 3 do 24", "msg.run_cleared": "běh smazán, scéna zůstala",
+    "msg.exported": "{file} uloženo", "msg.csv_saved": "{file}: {n} bodů trasy, nejvýše {step} m od sebe a na konci každého úseku",
+    "msg.no_path_export": "zatím není cesta k exportu: spusťte plánovač, až nějakou najde",
+    "msg.no_run_video": "video přehrává dokončený běh: nejdřív spusťte plánovač",
+    "msg.no_video": "tento prohlížeč neumí nahrávat video (MediaRecorder)", "msg.recording": "nahrávám běh… {pct} %",
+    "key.toolRect": "Nakreslit obdélník: tažením z rohu do rohu", "key.toolNgon": "Nakreslit pravidelný mnohoúhelník: stisk ve středu, tažení k vrcholu",
+    "key.toggleSnap": "Zapnout nebo vypnout přichytávání k mřížce", "key.duplicate": "Duplikovat vybranou překážku",
+    "key.exportMenu": "Nabídka exportu: SVG, PNG, cesta v CSV, video WebM",
 /**
  * The string `key` in the page's language with {name} placeholders filled from `vars`; in English
  * (or for a key the catalogue lacks) `fallback`, the text the code or markup carries.

@@ -1,0 +1,23 @@
+"""A page shared by the tests of one module: one browser context (downloads allowed) and one
+applet page, closed with a check that the page raised no errors."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from typing import Any
+
+from .conftest import VIEWPORT, Applet
+
+
+def module_applet(chromium: Any, live_server: str) -> Iterator[Applet]:
+    ctx = chromium.new_context(viewport=VIEWPORT, accept_downloads=True)
+    ctx.set_default_timeout(15_000)
+    a = Applet(ctx.new_page(), live_server).open()
+    yield a
+    ctx.close()
+    assert not a.errors, f"errors in the page: {a.errors}"
+
+
+def flat(pts: list[list[float]]) -> list[float]:
+    """[[x, y], ...] as [x, y, ...], for pytest.approx."""
+    return [v for p in pts for v in p]
