@@ -27,6 +27,8 @@ __all__ = [
     "EdgeRejected",
     "NodeExpanded",
     "TreesConnected",
+    "Rewired",
+    "CostImproved",
     "SolutionFound",
     "Finished",
     "EVENT_TYPES",
@@ -162,6 +164,39 @@ class TreesConnected(Event):
 
 
 @dataclass(frozen=True, slots=True)
+class Rewired(Event):
+    """An optimizing planner gave node ``id`` the cheaper parent ``parent``, reached by ``path``;
+    the node's old edge is gone and every node below it is ``saved`` cheaper (RRT*)."""
+
+    type: ClassVar[str] = "rewire"
+    tree: TreeId
+    id: int
+    parent: int
+    path: LocalPath
+    saved: float
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"type": self.type, "tree": int(self.tree), "id": self.id, "parent": self.parent,
+                "path": self.path.to_dict(), "saved": self.saved}
+
+
+@dataclass(frozen=True, slots=True)
+class CostImproved(Event):
+    """An anytime planner's best path so far got cheaper: its ``cost`` and ``length`` now, at
+    ``iteration`` (for a cost-against-time plot; the first solution is the first of these)."""
+
+    type: ClassVar[str] = "improved"
+    iteration: int
+    cost: float
+    length: float
+    nodes: int
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"type": self.type, "iteration": self.iteration, "cost": self.cost,
+                "length": self.length, "nodes": self.nodes}
+
+
+@dataclass(frozen=True, slots=True)
 class SolutionFound(Event):
     """The solution: local paths from start to goal, and poses sampled along them."""
 
@@ -193,4 +228,5 @@ class Finished(Event):
 
 
 EVENT_TYPES: tuple[type[Event], ...] = (SampleDrawn, NodeAdded, EdgeAdded, EdgeRejected,
-                                        NodeExpanded, TreesConnected, SolutionFound, Finished)
+                                        NodeExpanded, TreesConnected, Rewired, CostImproved,
+                                        SolutionFound, Finished)

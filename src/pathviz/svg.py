@@ -8,7 +8,15 @@ from xml.sax.saxutils import escape
 import numpy as np
 from numpy.typing import NDArray
 
-from pathviz.events import EdgeAdded, EdgeRejected, Event, NodeAdded, SolutionFound, TreeId
+from pathviz.events import (
+    EdgeAdded,
+    EdgeRejected,
+    Event,
+    NodeAdded,
+    Rewired,
+    SolutionFound,
+    TreeId,
+)
 from pathviz.geometry.se2 import transform_points
 from pathviz.scenario import Scenario
 from pathviz.steering.base import LocalPath
@@ -67,16 +75,22 @@ def render_svg(scenario: Scenario, events: Iterable[Event], footprints: list[NDA
         pts = " ".join(f"{x},{y}" for x, y in obstacle)
         body.append(f'<polygon points="{pts}" fill="#555" stroke="#222" stroke-width="{u:.3f}"/>')
     solution: SolutionFound | None = None
+    # The tree as it ends: a rewired node's edge replaces the one it had (RRT*).
+    edges: dict[tuple[int, int], tuple[LocalPath, TreeId]] = {}
     for ev in events:
         if isinstance(ev, NodeAdded) and ev.path is not None:
-            body += _path(ev.path, TREE_COLOURS[ev.tree], u, step)
+            edges[int(ev.tree), ev.id] = (ev.path, ev.tree)
+        elif isinstance(ev, Rewired):
+            edges[int(ev.tree), ev.id] = (ev.path, ev.tree)
         elif isinstance(ev, EdgeAdded):
-            body += _path(ev.path, TREE_COLOURS[ev.tree], u, step)
+            edges[int(ev.tree), -1 - len(edges)] = (ev.path, ev.tree)
         elif isinstance(ev, EdgeRejected):
             body.append(f'<circle cx="{ev.where[0]:.3f}" cy="{ev.where[1]:.3f}" r="{1.5 * u:.3f}" '
                         f'fill="{REJECT}" fill-opacity="0.6"/>')
         elif isinstance(ev, SolutionFound):
             solution = ev
+    for path, tree in edges.values():
+        body += _path(path, TREE_COLOURS[tree], u, step)
     reach = max(float(np.max(np.abs(fp))) for fp in footprints) * 1.3
     for pose, colour in ((scenario.start, START), (scenario.goal, GOAL)):
         for fp in footprints:

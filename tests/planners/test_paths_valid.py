@@ -22,6 +22,7 @@ from pathviz.events import (
     EdgeRejected,
     Event,
     NodeAdded,
+    Rewired,
     SolutionFound,
     Status,
     TreeId,
@@ -36,6 +37,7 @@ VARIANTS: dict[str, tuple[str, dict[str, Any]]] = {
     "rrt-connect": ("rrt-connect", {}),
     "est": ("est", {"bidirectional": True}),
     "est-one-tree": ("est", {"bidirectional": False}),
+    "rrt-star": ("rrt-star", {"improve_iterations": 50}),
 }
 # (example, model): each bundled example with its own robot, and turned into other robots where
 # the result is solvable (found by these planners at both seeds).
@@ -73,6 +75,9 @@ def event_problems(scenario: Any, events: list[Event]) -> list[str]:
         elif isinstance(e, EdgeAdded):
             out += edge_problems(robot, e.path.to_dict(), poses[int(e.tree), e.a],
                                  poses[int(e.tree), e.b], f"roadmap edge {e.a}->{e.b}")
+        elif isinstance(e, Rewired):
+            out += edge_problems(robot, e.path.to_dict(), poses[int(e.tree), e.parent],
+                                 poses[int(e.tree), e.id], f"rewired node {e.tree}:{e.id}")
         elif isinstance(e, TreesConnected):
             out += edge_problems(robot, e.path.to_dict(), poses[0, e.a], poses[1, e.b],
                                  f"bridge {e.a}->{e.b}")
@@ -133,7 +138,8 @@ def test_paths_are_valid_with_the_shapely_checker(name: str, model: str, variant
 def test_unsolvable_ends_cleanly(name: str, model: str, variant: str) -> None:
     scenario = example_as(name, model)
     assert scenario.solvable is False
-    budget = {"max_nodes": 400} if variant == "prm" else {"max_iterations": 3000}
+    budget = ({"max_nodes": 400} if variant == "prm" else
+              {"max_iterations": 1500} if variant == "rrt-star" else {"max_iterations": 3000})
     for seed, res in RUNS:
         events, short = run(scenario, variant, seed, {"resolution": res, **budget})
         finished = events[-1]

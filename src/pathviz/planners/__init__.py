@@ -7,7 +7,8 @@ from pathviz.planners.est import EST
 from pathviz.planners.prm import PRM
 from pathviz.planners.rrt import RRT
 from pathviz.planners.rrt_connect import RRTConnect
+from pathviz.planners.rrt_star import RRTStar
 
 __all__ = ["Planner", "PLANNERS"]
 
-PLANNERS: dict[str, type[Planner]] = {p.name: p for p in (PRM, RRT, RRTConnect, EST)}
+PLANNERS: dict[str, type[Planner]] = {p.name: p for p in (PRM, RRT, RRTConnect, EST, RRTStar)}

@@ -1,0 +1,166 @@
+"""RRT*: RRT that picks each new node's cheapest parent and rewires its neighbours through it.
+
+Karaman and Frazzoli, "Sampling-based algorithms for optimal motion planning", IJRR 2011
+(Algorithm 6, the k-nearest variant). Each new node ``x`` joins the tree as in RRT (the motion from
+the nearest node must be free), then:
+
+- *choose parent*: among the k(n) = ``rewire_factor`` * e (1 + 1/d) log n nearest nodes, ``x``
+  takes the one through which it is reached most cheaply by a free motion;
+- *rewire*: each of those neighbours that would be reached more cheaply through ``x`` gets ``x``
+  as its parent, and its whole subtree becomes cheaper by the same amount.
+
+With k(n) above e (1 + 1/d) the cost of the best path converges to the optimum as the tree grows
+(asymptotic optimality; d is the dimension of the configuration space). The planner is *anytime*:
+it keeps improving after the first path and reports every improvement (:class:`CostImproved`),
+until the budget ends or ``improve_iterations`` iterations have passed since the first path.
+Costs are the robot model's own: the length for cars, length plus weighted turning for the
+holonomic robot. Edges only run from parent to child, so Dubins cars are handled correctly.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Generator
+
+import numpy as np
+from numpy.typing import NDArray
+
+from pathviz.events import CostImproved, Event, NodeAdded, Rewired, SampleDrawn, TreeId
+from pathviz.params import Param
+from pathviz.planners.base import COMMON_PARAMS, RANGE, Planner, Solve, add_root, tree_for
+from pathviz.planners.tree import Tree
+from pathviz.problem import Problem, Termination
+from pathviz.space import PlanningSpace
+from pathviz.steering.base import LocalPath
+
+__all__ = ["RRTStar"]
+
+_EPS = 1e-9  # a cost must fall by more than this to count as cheaper
+
+
+class RRTStar(Planner):
+    name = "rrt-star"
+    label = "RRT*"
+    summary = ("RRT that gives each new node its cheapest neighbour as parent and rewires the "
+               "neighbours through it: the path keeps getting shorter (asymptotically optimal).")
+    params = (RANGE,
+              Param("goal_bias", float, 0.05, 0.0, 1.0,
+                    "Probability of extending towards the goal instead of a sample"),
+              Param("rewire_factor", float, 1.1, 1.0, 10.0,
+                    "Neighbours considered: this times e(1 + 1/d) log n (1 is the theory's bound)"),
+              Param("improve_iterations", int, 1000, 0, 2_000_000,
+                    "After the first path, keep improving it for this many iterations "
+                    "(0: stop at the first path)"),
+              *COMMON_PARAMS)
+
+    def solve(self, space: PlanningSpace, problem: Problem, term: Termination) -> Solve:
+        self.tree = tree = tree_for(space, problem.start, TreeId.START)
+        self.cost = [0.0]
+        self.children: list[list[int]] = [[]]
+        self.nodes = 1
+        yield add_root(tree)
+        goal = problem.goal
+        ends: list[tuple[int, LocalPath | None]] = []  # node, its free motion to the goal
+        best = math.inf
+        best_end: tuple[int, LocalPath | None] | None = None
+        k_rrt = self.p["rewire_factor"] * math.e * (1.0 + 1.0 / space.model.dim)
+        first = None
+        while self.stop_reason(term) is None:
+            if first is not None and self.iterations - first >= self.p["improve_iterations"]:
+                self.stop = f"improved for {self.p['improve_iterations']} iterations"
+                break
+            self.iterations += 1
+            to_goal = space.rng.random() < self.p["goal_bias"]
+            q = goal if to_goal else space.sample()
+            if not to_goal:
+                yield SampleDrawn(self.iterations, q)
+            new = yield from self.grow(space, q, k_rrt)
+            if new is None:
+                continue
+            pose = tree.pose(new)
+            gap = space.distance(pose, goal[None, :])[0]
+            if gap <= _EPS:
+                ends.append((new, None))
+            elif gap <= self.p["range"]:
+                to = space.steer(pose, goal)
+                if to is not None and space.check_motion(to) is None:
+                    ends.append((new, to))
+            improved = False
+            for end in ends:
+                cost = self.cost[end[0]] + (end[1].cost if end[1] is not None else 0.0)
+                if cost < best - _EPS:
+                    best, best_end, improved = cost, end, True
+            if improved and best_end is not None:
+                first = self.iterations if first is None else first
+                length = sum(p.length for p in self.route(best_end))
+                yield CostImproved(self.iterations, best, length, self.nodes)
+        return None if best_end is None else self.route(best_end)
+
+    def route(self, end: tuple[int, LocalPath | None]) -> list[LocalPath]:
+        node, last = end
+        return self.tree.paths_from_root(node) + ([last] if last is not None else [])
+
+    def grow(self, space: PlanningSpace, q: NDArray[np.float64], k_rrt: float
+             ) -> Generator[Event, None, int | None]:
+        """Add a node towards ``q`` with its cheapest parent, then rewire; its id, or None."""
+        tree = self.tree
+        near, _ = tree.nearest(q)
+        path = self.steer_from(space, tree, near, q)
+        if path is None:
+            return None
+        if path.cost > self.p["range"]:
+            path = path.prefix(self.p["range"])
+        hit = space.check_motion(path)
+        if hit is not None:
+            yield self.rejected(space, tree, near, path, hit)
+            return None
+        pose = path.end
+        k = min(len(tree), math.ceil(k_rrt * math.log(len(tree) + 1)))
+        ids, into = tree.nn.k_nearest(pose, k)  # costs from each neighbour to the new pose
+        parent, edge = near, path
+        via = sorted(zip((self.cost[i] + d for i, d in zip(ids, into, strict=True)),
+                         ids.tolist(), strict=True))
+        for total, i in via:
+            if total >= self.cost[near] + path.cost - _EPS:
+                break
+            cand = space.steer(tree.pose(i), pose)
+            if cand is not None and space.check_motion(cand) is None:
+                parent, edge = i, cand
+                break
+        new = tree.add(pose, parent, edge)
+        self.cost.append(self.cost[parent] + edge.cost)
+        self.children.append([])
+        self.children[parent].append(new)
+        self.nodes += 1
+        self.edges += 1
+        yield NodeAdded(tree.id, new, pose, parent, edge)
+        yield from self.rewire(space, tree, new, ids.tolist())
+        return new
+
+    def rewire(self, space: PlanningSpace, tree: Tree, new: int, ids: list[int]
+               ) -> Generator[Event, None, None]:
+        """Give each of ``ids`` the parent ``new`` where that makes it cheaper."""
+        pose = tree.pose(new)
+        out = space.distance(pose, tree.nn.active[ids])  # costs from the new pose to each
+        for i, d in zip(ids, out.tolist(), strict=True):
+            if self.cost[new] + d >= self.cost[i] - _EPS or i == tree.parents[new]:
+                continue
+            cand = space.steer(pose, tree.pose(i))
+            if cand is None or space.check_motion(cand) is not None:
+                continue
+            saved = self.cost[i] - (self.cost[new] + cand.cost)
+            if saved <= _EPS:
+                continue
+            self.children[tree.parents[i]].remove(i)
+            self.children[new].append(i)
+            tree.parents[i], tree.paths[i] = new, cand
+            self.lower(i, saved)
+            yield Rewired(tree.id, i, new, cand, saved)
+
+    def lower(self, node: int, saved: float) -> None:
+        """Make ``node`` and everything below it ``saved`` cheaper."""
+        todo = [node]
+        while todo:
+            n = todo.pop()
+            self.cost[n] -= saved
+            todo.extend(self.children[n])
