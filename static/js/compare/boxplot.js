@@ -48,10 +48,13 @@ function label(root, x, text) {
 }
 
 /** `groups`: [{planner, label, color, five: {min, q1, median, q3, max} | null, values}];
- * `scale` turns a figure into the unit shown (ms from s, say); `format` writes a number. */
-export function boxPlot({ title, groups, scale = (v) => v, format = (v) => `${+v.toPrecision(3)}` }) {
+ * `scale` turns a figure into the unit shown (ms from s, say); `format` writes a number; the axis
+ * starts at 0 unless `fromZero` is false (then just below the smallest value). */
+export function boxPlot({ title, groups, scale = (v) => v, format = (v) => `${+v.toPrecision(3)}`, fromZero = true }) {
   const all = groups.flatMap((g) => g.values.map(scale));
-  const { root, y } = frame(title, niceTicks(0, all.length ? Math.max(...all) : 1), format);
+  const hi = all.length ? Math.max(...all) : 1;
+  const lo = fromZero || !all.length ? 0 : Math.min(...all);
+  const { root, y } = frame(title, niceTicks(lo, hi), format);
   const col = columns(groups.length);
   const said = [];
   groups.forEach((g, i) => {
@@ -60,7 +63,7 @@ export function boxPlot({ title, groups, scale = (v) => v, format = (v) => `${+v
     const f = g.five;
     const box = svg("g", { class: "box", "data-planner": g.planner, "data-median": f ? scale(f.median) : "" }, root);
     if (!f) {
-      svg("text", { x: cx, y: y(0) - 8, class: "none", "text-anchor": "middle" }, box, "—");
+      svg("text", { x: cx, y: H - BOTTOM - 8, class: "none", "text-anchor": "middle" }, box, "—");
       said.push(`${g.label}: —`);
       return;
     }

@@ -7,7 +7,7 @@ import { summarize } from "./stats.js";
 
 const PLOTS = [
   { fig: "elapsed_s", key: "cmp.plot.time", title: "Planning time (ms)", scale: (v) => v * 1000 },
-  { fig: "path_length", key: "cmp.plot.length", title: "Path length (m)" },
+  { fig: "path_length", key: "cmp.plot.length", title: "Path length (m)", fromZero: false },
   { fig: "collision_checks", key: "cmp.plot.checks", title: "Collision checks" },
 ];
 
@@ -42,7 +42,7 @@ export function renderResults(plots, table, rows, choices) {
   }), success)];
   for (const p of PLOTS) {
     const title = t(p.key, p.title);
-    figs.push(figure(boxPlot({ title, groups: groups(p.fig), scale: p.scale, format: num }), title));
+    figs.push(figure(boxPlot({ title, groups: groups(p.fig), scale: p.scale, format: num, fromZero: p.fromZero ?? true }), title));
   }
   plots.replaceChildren(...figs);
   plots.dataset.state = rows.length ? "drawn" : "empty";
