@@ -32,8 +32,8 @@ def cmp(a: Applet, expr: str) -> Any:
 
 def wait(a: Applet, condition: str, timeout: float = 60_000) -> None:
     try:
-        a.page.wait_for_function(f"() => {{ const c = window.pathvizCompare; return {condition}; }}",
-                                 timeout=timeout)
+        a.page.wait_for_function(
+            f"() => {{ const c = window.pathvizCompare; return {condition}; }}", timeout=timeout)
     except Exception as exc:
         state = a.page.evaluate("() => window.pathvizCompare && {panels: pathvizCompare.panels, "
                                 "status: document.getElementById('many-status').textContent}")
