@@ -31,7 +31,9 @@ def field_errors(r) -> list[dict[str, Any]]:  # type: ignore[no-untyped-def]
     detail = r.json()["detail"]
     assert isinstance(detail, list) and detail, r.text
     for item in detail:
-        assert set(item) == {"loc", "msg"} and item["loc"] and isinstance(item["msg"], str)
+        assert set(item) == {"loc", "msg", "type", "ctx"} and item["loc"] and isinstance(
+            item["msg"], str)
+        assert item["type"] != "unknown", item  # every reason has a stable code
     return detail
 
 

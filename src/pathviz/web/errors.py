@@ -5,6 +5,7 @@ from __future__ import annotations
 import asyncio
 import logging
 import time
+from collections.abc import Mapping
 from typing import Any
 
 from fastapi import FastAPI, Request
@@ -12,9 +13,11 @@ from fastapi.exception_handlers import http_exception_handler
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse, Response
 from starlette.exceptions import HTTPException
+from starlette.requests import HTTPConnection
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from pathviz.scenario import ScenarioError
+from pathviz.web.i18n import lang_of, localize
 from pathviz.web.limits import TooManyRuns
 from pathviz.web.planning import InputError, error_items
 from pathviz.web.runner import Overdue
@@ -59,49 +62,55 @@ def pydantic_items(errors: Any, drop_body: bool = True) -> list[dict[str, Any]]:
     return out
 
 
-def _detail(status: int, items: list[dict[str, Any]]) -> JSONResponse:
-    return JSONResponse({"detail": items}, status_code=status)
+def _detail(conn: HTTPConnection, status: int, items: list[dict[str, Any]],
+            headers: Mapping[str, str] | None = None) -> JSONResponse:
+    """The error body, each item with its ``type`` code and ``msg`` in the asked language."""
+    lang = lang_of(conn)
+    return JSONResponse({"detail": localize(items, lang)}, status_code=status,
+                        headers={**(headers or {}), "Content-Language": lang,
+                                 "Vary": "Accept-Language"})
 
 
-async def _on_validation(_: Request, exc: RequestValidationError) -> JSONResponse:
+async def _on_validation(request: Request, exc: RequestValidationError) -> JSONResponse:
     errs = exc.errors()
     bad_json = [e for e in errs if e.get("type") == "json_invalid"]
     if bad_json:
         why = bad_json[0].get("ctx", {}).get("error", "")
-        return _detail(400, [{"loc": ["body"], "msg": f"body is not valid JSON: {why}".strip()}])
-    return _detail(422, pydantic_items(errs))
+        return _detail(request, 400,
+                       [{"loc": ["body"], "msg": f"body is not valid JSON: {why}".strip()}])
+    return _detail(request, 422, pydantic_items(errs))
 
 
-async def _on_input(_: Request, exc: InputError) -> JSONResponse:
-    return _detail(exc.status, exc.errors)
+async def _on_input(request: Request, exc: InputError) -> JSONResponse:
+    return _detail(request, exc.status, exc.errors)
 
 
-async def _on_scenario(_: Request, exc: ScenarioError) -> JSONResponse:
-    return _detail(413 if exc.too_large else 422, error_items(exc))
+async def _on_scenario(request: Request, exc: ScenarioError) -> JSONResponse:
+    return _detail(request, 413 if exc.too_large else 422, error_items(exc))
 
 
-async def _on_busy(_: Request, exc: TooManyRuns) -> JSONResponse:
-    return JSONResponse({"detail": [{"loc": [], "msg": str(exc)}]}, status_code=429,
-                        headers={"Retry-After": "1"})
+async def _on_busy(request: Request, exc: TooManyRuns) -> JSONResponse:
+    return _detail(request, 429, [{"loc": [], "msg": str(exc)}], {"Retry-After": "1"})
 
 
-async def _on_overdue(_: Request, exc: Overdue) -> JSONResponse:
-    return JSONResponse({"detail": [{"loc": [], "msg": str(exc)}]}, status_code=503,
-                        headers={"Retry-After": "1"})
+async def _on_overdue(request: Request, exc: Overdue) -> JSONResponse:
+    return _detail(request, 503, [{"loc": [], "msg": str(exc)}], {"Retry-After": "1"})
 
 
 async def _on_http(request: Request, exc: HTTPException) -> Response:
     """FastAPI's own 400 (a body it could not parse) in the documented shape, on every route."""
     if exc.status_code in (400, 413) and isinstance(exc.detail, str):
-        return JSONResponse({"detail": [{"loc": ["body"], "msg": exc.detail}]},
-                            status_code=exc.status_code, headers=exc.headers)
+        return _detail(request, exc.status_code, [{"loc": ["body"], "msg": exc.detail}],
+                       exc.headers)
+    if isinstance(exc.detail, list):  # BadJSON: its errors, already in the documented shape
+        return _detail(request, exc.status_code, exc.detail, exc.headers)
     return await http_exception_handler(request, exc)
 
 
 async def _on_bug(request: Request, exc: Exception) -> JSONResponse:
     """Anything unexpected: logged with its traceback; the client learns nothing internal."""
     log.error("%s %s failed", request.method, request.url.path, exc_info=exc)
-    return _detail(500, [{"loc": [], "msg": INTERNAL}])
+    return _detail(request, 500, [{"loc": [], "msg": INTERNAL}])
 
 
 def install_error_handlers(app: FastAPI) -> None:
@@ -165,5 +174,5 @@ class BodyLimit:
     async def _reject(self, scope: Scope, receive: Receive, send: Send, status: int = 413,
                       msg: str = "") -> None:
         msg = msg or f"request body larger than {self.max_bytes} bytes"
-        resp = JSONResponse({"detail": [{"loc": ["body"], "msg": msg}]}, status_code=status)
+        resp = _detail(HTTPConnection(scope), status, [{"loc": ["body"], "msg": msg}])
         await resp(scope, receive, send)

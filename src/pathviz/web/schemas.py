@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import Annotated, Any
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, SerializerFunctionWrapHandler, model_serializer
 from pydantic.json_schema import GetJsonSchemaHandler, JsonSchemaValue
 from pydantic_core import CoreSchema
 
@@ -114,6 +114,9 @@ class PlanResponse(BaseModel):
 class ErrorItem(BaseModel):
     loc: list[str | int] = Field(description="Path to the offending field of the body")
     msg: str = Field(description="What is wrong with it, and the rule")
+    type: str = Field(default="unknown", description="Stable code of the reason, the same in "
+                      "every language (docs/protocol.md, Languages)")
+    ctx: dict[str, str] = Field(default_factory=dict, description="The values in the reason")
 
 
 class ErrorResponse(BaseModel):
@@ -168,6 +171,15 @@ class ParamInfo(BaseModel):
     max: int | float | None
     description: str
     unit: str
+    label: str | None = Field(default=None, description="A label in the asked language "
+                              "(?lang=cs); absent: the name, as words")
+
+    @model_serializer(mode="wrap")
+    def _drop_no_label(self, handler: SerializerFunctionWrapHandler) -> dict[str, Any]:
+        out: dict[str, Any] = handler(self)
+        if out.get("label") is None:
+            out.pop("label", None)  # English: the applet words the name itself
+        return out
 
 
 class PlannerInfo(BaseModel):

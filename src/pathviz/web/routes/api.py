@@ -13,6 +13,7 @@ from pathviz.web.caps import LimitsInfo, limits_info
 from pathviz.web.catalog import example_infos, example_json, model_infos, planner_infos
 from pathviz.web.deps import ClientDep, GateDep, LimiterDep, SettingsDep
 from pathviz.web.errors import BUSY_RESPONSES, ERROR_RESPONSES, NOT_FOUND
+from pathviz.web.i18n import LangDep, localize, texts, translate
 from pathviz.web.jsonbody import JSONBodyRoute
 from pathviz.web.planning import plan_once, prepare, validate
 from pathviz.web.runner import run_bounded
@@ -34,15 +35,15 @@ router = APIRouter(prefix="/api", tags=["api"], route_class=JSONBodyRoute)
 
 
 @router.get("/models", response_model=list[ModelInfo])
-async def get_models() -> list[ModelInfo]:
+async def get_models(lang: LangDep) -> list[ModelInfo]:
     """Robot models, the robot fields each needs and whether this server can plan for it."""
-    return model_infos()
+    return texts.models(model_infos(), lang)
 
 
 @router.get("/planners", response_model=list[PlannerInfo])
-async def get_planners() -> list[PlannerInfo]:
+async def get_planners(lang: LangDep) -> list[PlannerInfo]:
     """Planners with their declared parameters (type, default, range, unit)."""
-    return planner_infos()
+    return texts.planners(planner_infos(), lang)
 
 
 @router.get("/limits", response_model=LimitsInfo)
@@ -52,9 +53,9 @@ async def get_limits(settings: SettingsDep) -> LimitsInfo:
 
 
 @router.get("/examples", response_model=list[ExampleInfo])
-async def get_examples() -> list[ExampleInfo]:
+async def get_examples(lang: LangDep) -> list[ExampleInfo]:
     """The bundled example scenarios."""
-    return example_infos()
+    return texts.examples(example_infos(), lang)
 
 
 @router.get("/examples/{name}", responses=NOT_FOUND)
@@ -82,6 +83,11 @@ ScenarioBody = Annotated[ScenarioJSON, Body(description=SCENARIO_DOC, examples=[
 
 
 @router.post("/validate", response_model=ValidateResponse, responses=ERROR_RESPONSES)
-def post_validate(scenario: ScenarioBody) -> dict[str, Any]:
+def post_validate(scenario: ScenarioBody, lang: LangDep) -> dict[str, Any]:
     """Check a scenario: field errors, whether start and goal are free, C-space obstacles."""
-    return validate(scenario)
+    out = validate(scenario)
+    out["errors"] = localize(out["errors"], lang)
+    for key in ("start_reason", "goal_reason"):
+        if out.get(key):
+            out[key] = translate(out[key], lang)
+    return out
