@@ -14,6 +14,7 @@ from starlette.websockets import WebSocket, WebSocketState
 from pathviz.scenario import ScenarioError
 from pathviz.web.errors import INTERNAL
 from pathviz.web.gate import ComputeGate
+from pathviz.web.i18n import classify, joined, lang_of, localize, translate
 from pathviz.web.limits import RunLimiter, TooManyRuns
 from pathviz.web.messages import (
     BadMessage,
@@ -78,8 +79,11 @@ class StreamSession:
 
     async def error(self, message: str, code: int, loc: list[Any] | None = None,
                     run: int | None = None, errors: list[dict[str, Any]] | None = None) -> None:
-        await self.send({"type": "error", "message": message, "loc": loc or [], "code": code,
-                         "run": run, "errors": errors or []})
+        lang = lang_of(self.ws)  # ?lang=cs on the socket's URL: reasons in Czech
+        items = localize(errors or [], lang)
+        text = joined(items) if items else translate(message, lang)
+        await self.send({"type": "error", "message": text, "loc": loc or [], "code": code,
+                         "run": run, "errors": items, "message_type": classify(message)[0]})
 
     async def report(self, exc: BaseException, run: int | None = None) -> None:
         """Turn an exception from checking or running a plan into an ``error`` message; the
