@@ -95,6 +95,9 @@ function robots(sc, u) {
     }
     const tip = headingTip(sc.robot, pose, 1 / u);
     out.push(`<line id="${which}-heading" x1="${num(pose[0])}" y1="${num(pose[1])}" x2="${num(tip[0])}" y2="${num(tip[1])}" stroke="${colour}" stroke-width="${num(2.5 * u)}" stroke-linecap="round"/>`);
+    const th = pose[2], head = [[4, 0], [-10, 4.5], [-10, -4.5]].map(([a, b]) => [
+      tip[0] + u * (a * Math.cos(th) - b * Math.sin(th)), tip[1] + u * (a * Math.sin(th) + b * Math.cos(th))]);
+    out.push(polygon(head, `fill="${colour}"`));
   }
   return `<g id="robots">${out.join("")}</g>`;
 }

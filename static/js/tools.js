@@ -1,7 +1,9 @@
 // The obstacle tools around the canvas: rectangle and regular polygon by drag (the controller does
 // the dragging, this adds the shape), the number of sides, snapping to the grid that is drawn,
 // duplicating the selected obstacle and clearing the run while keeping the scene. Every shape and
-// copy is one edit of the scene, so undo and redo walk through them like any other.
+// copy is one edit of the scene, so undo and redo walk through them like any other. Clearing the
+// run is not an edit of the scene: while it is the last thing done (the scene is the same object
+// since), undo brings the run back and redo clears it again; otherwise they undo and redo edits.
 
 import { addObstacle } from "./scene.js";
 import { copyOffset, sidesProblem, snapPoint, translatePoints } from "./shapes.js";
@@ -15,6 +17,8 @@ export class Tools {
     this.runner = runner;
     this.snap = false;
     this.sides = 6;
+    this.cleared = null;
+    this.restored = null;
     this.shown = null;
     this.snapButton = root.querySelector("[data-command=toggleSnap]");
     this.sidesInput = root.querySelector("#ngon-sides");
@@ -42,6 +46,8 @@ export class Tools {
       toggleSnap: () => { this.snap = !this.snap; this.sync(true); },
       duplicate: () => this.duplicate(),
       clearRun: () => this.clearRun(),
+      undo: () => this.undo(),
+      redo: () => this.redo(),
     };
   }
 
@@ -79,12 +85,43 @@ export class Tools {
 
   /** Drop the run (stopping it first when it is live); the scene and its history stay. */
   clearRun() {
-    const m = this.app.state.mode;
-    if (!this.app.state.run) return;
-    if (m === "planning" || m === "paused") this.runner.discard(true);
+    const st = this.app.state;
+    const run = st.run;
+    if (!run) return;
+    if (st.mode === "planning" || st.mode === "paused") this.runner.discard(true);
     else this.runner.discard(false);
     this.app.store.send("edit");
-    this.app.message(t("msg.run_cleared", "run cleared; the scene is kept"));
+    this.cleared = { run, scenario: st.scenario };
+    this.restored = null;
+    this.app.message(t("msg.run_cleared", "run cleared; the scene is kept (undo brings it back)"));
+  }
+
+  undo() {
+    const st = this.app.state;
+    const c = this.cleared;
+    this.cleared = null;
+    if (c && !st.run && st.mode === "idle" && st.scenario === c.scenario) {
+      this.app.store.send("run");
+      this.app.store.send("finish");
+      this.app.store.set({ run: c.run, runState: "done", selection: null });
+      this.restored = c;
+      this.app.message(t("msg.run_restored", "run restored"));
+      return;
+    }
+    this.restored = null;
+    this.app.undo();
+  }
+
+  redo() {
+    const st = this.app.state;
+    const r = this.restored;
+    this.restored = null;
+    if (r && st.run === r.run && st.mode === "done" && st.scenario === r.scenario) {
+      this.clearRun();
+      return;
+    }
+    this.cleared = null;
+    this.app.redo();
   }
 
   /** Keep the controls in step with the state (called every frame: it only compares). */

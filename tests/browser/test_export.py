@@ -119,9 +119,11 @@ def test_csv_waypoints_run_from_start_to_goal(solved: Applet) -> None:
     assert len(rows) == count
     scene = a.get("scenario")
     first, last = rows[0], rows[-1]
-    assert [float(first[k]) for k in ("x", "y", "theta")] == pytest.approx(scene["start"], abs=1e-6)
-    assert [float(last[k]) for k in ("x", "y")] == pytest.approx(scene["goal"][:2], abs=1e-6)
-    assert math.cos(float(last["theta"]) - scene["goal"][2]) == pytest.approx(1, abs=1e-9)
+    for row, pose in ((first, scene["start"]), (last, scene["goal"])):
+        assert [float(row["x"]), float(row["y"])] == pytest.approx(pose[:2], abs=1e-6)
+        turn = float(row["theta"]) - pose[2]  # the same heading, up to whole turns
+        assert math.cos(turn) == pytest.approx(1, abs=1e-9)
+        assert -math.pi <= float(row["theta"]) < math.pi
     s = [float(r["s"]) for r in rows]
     assert s[-1] == pytest.approx(a.get("pathLength"), rel=1e-6)
     xy = [(float(r["x"]), float(r["y"])) for r in rows]

@@ -135,7 +135,8 @@ def test_clear_run_keeps_the_scene(page_applet: Applet) -> None:
     a.command("run")
     a.wait("p.mode === 'done' && p.solved", timeout=60_000)
     scene = a.get("scenario")
-    assert a.get("received") > 0
+    received = a.get("received")
+    assert received > 0
     expect(clear_run).to_be_enabled()
     clear_run.click()
     a.wait("p.mode === 'idle' && p.received === 0")
@@ -143,6 +144,16 @@ def test_clear_run_keeps_the_scene(page_applet: Applet) -> None:
     assert not a.get("solved")
     expect(clear_run).to_be_disabled()
     expect(a.page.locator("#toast")).to_contain_text("run cleared")
-    # The scene's history is untouched: undo goes back to the scene before the example.
+    # Undo brings the run back while nothing else was done, redo clears it again; then undo goes
+    # on through the scene's edits (the example replaced the scene drawn above).
     a.page.keyboard.press("Control+z")
-    a.wait("p.obstacleCount === 6 && p.scenario.name !== 'open_holonomic'")
+    a.wait(f"p.mode === 'done' && p.solved && p.received === {received}")
+    assert a.get("scenario") == scene
+    expect(clear_run).to_be_enabled()
+    a.page.keyboard.press("Control+Shift+z")
+    a.wait("p.mode === 'idle' && p.received === 0")
+    a.page.keyboard.press("Control+z")
+    a.wait("p.mode === 'done' && p.solved")
+    a.page.keyboard.press("Control+z")
+    a.wait("p.received === 0 && p.obstacleCount === 6 && p.scenario.name !== 'open_holonomic'")
+    assert a.get("mode") == "idle"
