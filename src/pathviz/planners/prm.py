@@ -4,7 +4,8 @@ Kavraki, Svestka, Latombe and Overmars, "Probabilistic roadmaps for path plannin
 high-dimensional configuration spaces", 1996; seed Algorithms 3.1 (roadmap) and 3.2 (query).
 For robots whose motions cannot be reversed (Dubins cars) the roadmap is a directed graph: every
 edge is a local path checked in its own direction. The roadmap is kept on the planner, so further
-queries (:meth:`PRM.query`) reuse it. When a query fails the roadmap grows by another batch of
+queries (:meth:`PRM.query`) reuse it; a query may report its connections of the start and goal
+to the roadmap as events (``links``). When a query fails the roadmap grows by another batch of
 samples (the seed's "repeat the first phase": ``samples`` at first, later a quarter of the
 roadmap), until the budget ends.
 """
@@ -17,6 +18,7 @@ from collections.abc import Generator
 import numpy as np
 from numpy.typing import NDArray
 
+from pathviz.collision import Collision
 from pathviz.events import EdgeAdded, EdgeRejected, Event, NodeAdded, SampleDrawn, TreeId
 from pathviz.neighbors import LinearNeighbors
 from pathviz.params import Param
@@ -85,16 +87,22 @@ class PRM(Planner):
 
     def solve(self, space: PlanningSpace, problem: Problem, term: Termination) -> Solve:
         self.roadmap = Roadmap(space)
-        self._memo.clear()
         return (yield from self.query(space, problem, term))
 
-    def query(self, space: PlanningSpace, problem: Problem, term: Termination) -> Solve:
-        """Search the roadmap (growing it while the budget lasts) for a path start -> goal."""
+    def query(self, space: PlanningSpace, problem: Problem, term: Termination,
+              links: bool = False) -> Solve:
+        """Search the roadmap (growing it while the budget lasts) for a path start -> goal.
+
+        With ``links`` every local path tried between the start or goal and a roadmap node is
+        an event: ``EdgeAdded`` / ``EdgeRejected`` of tree START (``a`` = -1, the start; ``b``
+        the node) or GOAL (``a`` the node, ``b`` = -1, the goal).
+        """
         if self.roadmap is None:
             self.roadmap = Roadmap(space)
+        self._memo.clear()  # remembered links of earlier queries are of no further use
         while True:
             if len(self.roadmap):
-                found = yield from self._search(space, problem, term)
+                found = yield from self._search(space, problem, term, links)
                 if found is not None:
                     return found
             if self.stop_reason(term) is not None:
@@ -139,8 +147,7 @@ class PRM(Planner):
             return False
         hit = space.check_motion(path)
         if hit is not None:
-            where = space.last_motion[hit.index] if space.last_motion is not None else path.end
-            yield EdgeRejected(TreeId.ROADMAP, a, path, where, hit.obstacle, b)
+            yield _rejection(space, TreeId.ROADMAP, a, b, path, hit)
             return False
         rm.link(a, b, path)
         self.edges += 1
@@ -148,19 +155,19 @@ class PRM(Planner):
         return True
 
     # -- phase two: query --------------------------------------------------------------------
-    def _search(self, space: PlanningSpace, problem: Problem, term: Termination) -> Solve:
+    def _search(self, space: PlanningSpace, problem: Problem, term: Termination,
+                links: bool = False) -> Solve:
         rm = self.roadmap
         assert rm is not None
         k = self.p["neighbors"]
         near_start = [int(v) for v in rm.nn.k_nearest(problem.start, k)[0]]
         near_goal = [int(v) for v in rm.nn_into.k_nearest(problem.goal, k)[0]]
-        starts = self._links(space, problem.start, near_start, outgoing=True)
+        starts = yield from self._links(space, problem.start, near_start, True, links)
         if not starts:
             return None
-        goals = self._links(space, problem.goal, near_goal, outgoing=False)
+        goals = yield from self._links(space, problem.goal, near_goal, False, links)
         if not goals:
             return None
-        yield from ()
         ids = self._astar(space, rm, starts, goals, problem.goal)
         if ids is None:
             return None
@@ -171,20 +178,27 @@ class PRM(Planner):
         return paths
 
     def _links(self, space: PlanningSpace, q: NDArray[np.float64], nodes: list[int],
-               outgoing: bool) -> dict[int, LocalPath]:
+               outgoing: bool, report: bool) -> Generator[Event, None, dict[int, LocalPath]]:
         """Free local paths between a query pose and roadmap nodes (from q, or into q).
 
         Results are remembered, so a query repeated after the roadmap grew only steers to the
-        nodes it has not tried yet.
+        nodes it has not tried yet; with ``report`` each new try is an event.
         """
         rm = self.roadmap
         assert rm is not None
         memo = self._memo.setdefault((q.tobytes(), outgoing), {})
+        tree = TreeId.START if outgoing else TreeId.GOAL
         for j in nodes:
-            if j not in memo:
-                a, b = (q, rm.nn.poses[j]) if outgoing else (rm.nn.poses[j], q)
-                path = space.steer(a, b)
-                memo[j] = path if path is not None and space.check_motion(path) is None else None
+            if j in memo:
+                continue
+            a, b = (q, rm.nn.poses[j]) if outgoing else (rm.nn.poses[j], q)
+            ends = (-1, j) if outgoing else (j, -1)
+            path = space.steer(a, b)
+            hit = None if path is None else space.check_motion(path)
+            memo[j] = path if path is not None and hit is None else None
+            if report and path is not None:
+                yield (EdgeAdded(tree, *ends, path) if hit is None
+                       else _rejection(space, tree, *ends, path, hit))
         return {j: p for j, p in memo.items() if p is not None}
 
     @staticmethod
@@ -233,3 +247,9 @@ class PRM(Planner):
         while parent[ids[-1]] >= 0:
             ids.append(parent[ids[-1]])
         return ids[::-1]
+
+
+def _rejection(space: PlanningSpace, tree: TreeId, a: int, b: int, path: LocalPath,
+               hit: Collision) -> EdgeRejected:
+    where = space.last_motion[hit.index] if space.last_motion is not None else path.end
+    return EdgeRejected(tree, a, path, where, hit.obstacle, b)

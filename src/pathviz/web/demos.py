@@ -14,10 +14,9 @@ from pathviz.collision import CollisionChecker
 from pathviz.geometry.minkowski import convex_parts, cspace_slice
 from pathviz.models import build_model
 from pathviz.models.base import RobotModel
-from pathviz.planners.base import solution_event
 from pathviz.planners.prm import PRM
-from pathviz.problem import Problem
-from pathviz.run import _check_pose, collect, run_setup, setup
+from pathviz.query import query
+from pathviz.run import collect, run_setup, setup
 from pathviz.scenario import Scenario, ScenarioError
 from pathviz.steering.dubins import dubins_path
 from pathviz.steering.reeds_shepp import reeds_shepp_path
@@ -143,23 +142,11 @@ def prm_queries(sc: Scenario, params: dict[str, Any], seed: int,
     assert isinstance(prm, PRM)
     results = [_summary(collect(run_setup(s), keep=True).events)]
     for k, (a, b) in enumerate(queries[1:], start=1):
-        start, goal = s.space.model.normalize(np.array(a)), s.space.model.normalize(np.array(b))
+        before = len(prm.roadmap) if prm.roadmap is not None else 0
         try:
-            _check_pose(s.space, start, "start")
-            _check_pose(s.space, goal, "goal")
+            events = list(query(s, a, b, links=False))
         except ScenarioError as exc:
             raise _at_query(exc, k) from None
-        before = len(prm.roadmap) if prm.roadmap is not None else 0
-        s.term.begin()
-        gen = prm.query(s.space, Problem(start, goal), s.term)
-        events: list[Any] = []
-        try:
-            while True:
-                events.append(next(gen))
-        except StopIteration as stop:
-            raw = stop.value
-        if raw is not None:
-            events.append(solution_event(s.space, raw, prm.p["shortcut"]))
         results.append({**_summary(events), "roadmap_before": before})
     return {"roadmap_nodes": len(prm.roadmap) if prm.roadmap else 0, "queries": results}
 

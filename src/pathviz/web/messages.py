@@ -2,21 +2,35 @@
 
 from __future__ import annotations
 
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 from pydantic import Field, ValidationError
 
 from pathviz.web.jsonbody import BadJSON, decode
 from pathviz.web.schemas import PlanSettings, Strict
 
-__all__ = ["PlanMessage", "StepMessage", "SpeedMessage", "Control", "ClientMessage", "MESSAGES",
-           "BadMessage", "parse_message"]
+__all__ = ["PlanMessage", "QueryMessage", "StepMessage", "SpeedMessage", "Control",
+           "ClientMessage", "MESSAGES", "BadMessage", "parse_message"]
 
 Speed = float | None
+Pose = Annotated[list[Annotated[float, Field(allow_inf_nan=False, ge=-1e6, le=1e6)]],
+                 Field(min_length=3, max_length=4,
+                       description="x, y (metres), theta (radians) [, hitch angle (radians)]")]
 
 
 class PlanMessage(PlanSettings):
     type: Literal["plan"]
+    speed: Speed = Field(default=None, gt=0, allow_inf_nan=False,
+                         description="Events per second; null: as fast as possible")
+    paused: bool = Field(default=False, description="Start paused (then step or resume)")
+
+
+class QueryMessage(Strict):
+    """A new start and goal on the roadmap of the connection's last PRM run."""
+
+    type: Literal["query"]
+    start: Pose
+    goal: Pose
     speed: Speed = Field(default=None, gt=0, allow_inf_nan=False,
                          description="Events per second; null: as fast as possible")
     paused: bool = Field(default=False, description="Start paused (then step or resume)")
@@ -38,10 +52,10 @@ class Control(Strict):
     type: Literal["pause", "resume", "cancel", "ping"]
 
 
-ClientMessage = PlanMessage | StepMessage | SpeedMessage | Control
+ClientMessage = PlanMessage | QueryMessage | StepMessage | SpeedMessage | Control
 
 MESSAGES: dict[str, type[ClientMessage]] = {
-    "plan": PlanMessage, "step": StepMessage, "speed": SpeedMessage,
+    "plan": PlanMessage, "query": QueryMessage, "step": StepMessage, "speed": SpeedMessage,
     **{name: Control for name in ("pause", "resume", "cancel", "ping")},
 }
 

@@ -40,8 +40,12 @@ class StreamRun:
 
     def __init__(self, k: int, pump: EventPump, planner: str, seed: int, lock: asyncio.Lock,
                  send_text: SendText, settings: Settings, on_error: Callable[..., Awaitable[None]],
-                 speed: float | None = None, paused: bool = False) -> None:
+                 speed: float | None = None, paused: bool = False,
+                 started: dict[str, Any] | None = None,
+                 on_done: Callable[[StreamRun], Awaitable[None]] | None = None) -> None:
         self.k, self.pump, self.planner, self.seed = k, pump, planner, seed
+        self.started = started or {}  # more fields of the ``started`` message
+        self.on_done = on_done  # after the run's last message, unless it failed
         self.lock, self.send_text, self.on_error = lock, send_text, on_error
         self.interval = settings.frame_interval_s
         self.max_frame = settings.max_events_per_frame
@@ -152,7 +156,7 @@ class StreamRun:
                 return
             assert isinstance(first, Started)
             await self._send({"type": "started", "run": self.k, "planner": self.planner,
-                              "seed": self.seed, "params": first.params})
+                              "seed": self.seed, "params": first.params, **self.started})
             await self._send(self.state_message())
             await self._loop()
         except asyncio.CancelledError:
@@ -267,6 +271,8 @@ class StreamRun:
                           "reason": fin.get("reason"), "stats": fin.get("stats", {}),
                           "solution": solution})
         await self._send(self.state_message())
+        if self.on_done is not None:
+            await self.on_done(self)
 
     async def _cancelled(self) -> None:
         """Drop what was not sent, wait for the planner's ``finished`` and report it."""

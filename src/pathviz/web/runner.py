@@ -20,10 +20,10 @@ from typing import Any, TypeVar
 
 import orjson
 
-from pathviz.events import Finished, SolutionFound
+from pathviz.events import Event, Finished, SolutionFound
 from pathviz.params import resolve
 from pathviz.problem import Termination
-from pathviz.run import get_planner, plan
+from pathviz.run import Setup, get_planner, run_setup, setup
 from pathviz.scenario import Scenario
 from pathviz.web.gate import ComputeGate
 from pathviz.web.limits import Slot
@@ -82,6 +82,8 @@ class EventPump:
     name: str = "pathviz-run"
     gate: ComputeGate | None = None
     term: Termination = field(default_factory=Termination)
+    events: Iterator[Event] | None = None  # a prepared stream (a PRM query) instead of a plan
+    setup: Setup | None = field(init=False, default=None)  # the plan's, once it is built
     queue: asyncio.Queue[Item] = field(init=False)
     thread: threading.Thread = field(init=False)
     _loop: asyncio.AbstractEventLoop = field(init=False)
@@ -140,7 +142,10 @@ class EventPump:
             raise _Gone
         try:
             values = resolve(get_planner(self.planner).params, self.params)
-            return values, plan(self.scenario, self.planner, self.params, self.seed, self.term)
+            if self.events is not None:
+                return values, self.events
+            self.setup = setup(self.scenario, self.planner, self.params, self.seed, self.term)
+            return values, run_setup(self.setup)
         finally:
             if self.gate is not None:
                 self.gate.release()

@@ -5,12 +5,16 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import logging
+from collections.abc import Awaitable, Callable
 from typing import Any
 
 from starlette.concurrency import run_in_threadpool
 from starlette.types import Message
 from starlette.websockets import WebSocket, WebSocketState
 
+from pathviz.planners.prm import PRM
+from pathviz.problem import Termination
+from pathviz.query import query
 from pathviz.scenario import ScenarioError
 from pathviz.web.errors import INTERNAL
 from pathviz.web.gate import ComputeGate
@@ -20,12 +24,14 @@ from pathviz.web.messages import (
     BadMessage,
     Control,
     PlanMessage,
+    QueryMessage,
     SpeedMessage,
     StepMessage,
     parse_message,
 )
 from pathviz.web.planning import InputError, prepare
 from pathviz.web.playback import StreamRun
+from pathviz.web.roadmaps import Kept, NoRoadmap, RoadmapKeeper, RoadmapStore
 from pathviz.web.runner import EventPump, encode
 from pathviz.web.settings import Settings
 
@@ -45,6 +51,9 @@ class StreamSession:
         self.lock = asyncio.Lock()
         self.run: StreamRun | None = None
         self.runs = 0
+        self.roadmaps = RoadmapKeeper(settings, RoadmapStore.of(ws.app.state, settings),
+                                      self._notify)
+        self.notes: set[asyncio.Task[None]] = set()
 
     async def serve(self) -> None:
         await self.ws.accept()
@@ -65,6 +74,7 @@ class StreamSession:
                 with contextlib.suppress(Exception):
                     await self.ws.close(1011, "internal error")
         finally:
+            self.roadmaps.drop("the connection closed", tell=False)
             if self.run is not None:
                 self.run.abandon()
 
@@ -119,6 +129,8 @@ class StreamSession:
             return
         if isinstance(msg, PlanMessage):
             await self._plan(msg)
+        elif isinstance(msg, QueryMessage):
+            await self._query(msg)
         elif msg.type == "ping":
             await self.send({"type": "pong"})
         else:
@@ -127,6 +139,7 @@ class StreamSession:
     async def _plan(self, msg: PlanMessage) -> None:
         if self.run is not None and not self.run.done:
             await self.run.stop()
+        self.roadmaps.drop("a new plan on this connection replaced it", tell=False)
         try:
             job = await run_in_threadpool(prepare, msg, self.settings)  # shapely checks: off-loop
             slot = self.limiter.acquire(self.client)
@@ -136,15 +149,76 @@ class StreamSession:
         except TooManyRuns as exc:
             await self.error(str(exc), 429)
             return
-        self.runs += 1
+        self._start(msg, EventPump(job.scenario, job.planner, job.params, job.seed, slot,
+                                   **self._pumping()),
+                    on_done=self._keep if job.planner == PRM.name else None)
+
+    def _pumping(self) -> dict[str, Any]:
+        """The streaming settings of the next run's :class:`EventPump`."""
         s = self.settings
-        pump = EventPump(job.scenario, job.planner, job.params, job.seed, slot,
-                         chunk_events=s.chunk_events, chunk_seconds=s.compute_slice_s,
-                         depth=s.queue_chunks, name=f"pathviz-run-{id(self):x}-{self.runs}",
-                         gate=self.gate)
-        self.run = StreamRun(self.runs, pump, job.planner, job.seed, self.lock, self.ws.send_text,
-                             s, self.report, speed=msg.speed, paused=msg.paused)
+        return {"chunk_events": s.chunk_events, "chunk_seconds": s.compute_slice_s,
+                "depth": s.queue_chunks, "gate": self.gate,
+                "name": f"pathviz-run-{id(self):x}-{self.runs + 1}"}
+
+    def _start(self, msg: PlanMessage | QueryMessage, pump: EventPump,
+               started: dict[str, Any] | None = None,
+               on_done: Callable[[StreamRun], Awaitable[None]] | None = None) -> None:
+        self.runs += 1
+        self.run = StreamRun(self.runs, pump, pump.planner, pump.seed, self.lock,
+                             self.ws.send_text, self.settings, self.report, speed=msg.speed,
+                             paused=msg.paused, started=started, on_done=on_done)
         self.run.start()
+
+    async def _keep(self, run: StreamRun) -> None:
+        """A PRM run ended: keep its roadmap for queries (within the limits) and say so."""
+        s = run.pump.setup
+        if run.overdue or s is None or not isinstance(s.planner, PRM):
+            return
+        stats = dict((run.finished or {}).get("stats") or {})
+        await self.send(self.roadmaps.keep(Kept(run.k, s, run.seed, stats)))
+
+    async def _query(self, msg: QueryMessage) -> None:
+        if self.run is not None and not self.run.done:
+            await self.run.stop()
+        try:
+            kept = self.roadmaps.take()
+        except NoRoadmap as exc:
+            await self.error(str(exc), 409, ["type"])
+            return
+        robot = kept.setup.scenario.robot
+        for name in ("start", "goal"):
+            if len(pose := getattr(msg, name)) != robot.pose_dim:
+                await self.error(f"{name}: a pose of the {robot.model} robot has "
+                                 f"{robot.pose_dim} numbers, not {len(pose)}", 422, [name])
+                return
+        term = Termination()
+        try:
+            events = await run_in_threadpool(query, kept.setup, msg.start, msg.goal, term)
+            slot = self.limiter.acquire(self.client)
+        except ScenarioError as exc:
+            await self.report(InputError.from_scenario(exc, ()))
+            return
+        except TooManyRuns as exc:
+            await self.error(str(exc), 429)
+            return
+        pump = EventPump(kept.setup.scenario, PRM.name, kept.prm.p, kept.seed, slot, term=term,
+                         events=events, **self._pumping())
+
+        async def done(run: StreamRun) -> None:
+            if run.overdue:  # its thread may still use the roadmap
+                self.roadmaps.drop("a query on it did not stop in time")
+            elif self.roadmaps.kept is kept:
+                await self.send({**self.roadmaps.refresh(), "run": run.k})
+
+        self._start(msg, pump, {"query": {"start": msg.start, "goal": msg.goal,
+                                          **kept.describe()}}, done)
+
+    def _notify(self, msg: dict[str, Any]) -> None:
+        """Tell the client (later, from the event loop) that its roadmap went."""
+        if self.connected:
+            task = asyncio.ensure_future(self.send({**msg, "run": self.runs}))
+            self.notes.add(task)
+            task.add_done_callback(self.notes.discard)
 
     async def _control(self, msg: StepMessage | SpeedMessage | Control) -> None:
         run = self.run

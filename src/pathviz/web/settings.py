@@ -42,6 +42,14 @@ class Settings(BaseSettings):
     max_runs: int = Field(default=32, gt=0, description="Runs at once on this server")
     max_runs_per_client: int = Field(default=4, gt=0, description="Runs at once per client address")
     request_timeout_s: float = Field(default=10.0, gt=0, description="Bound on a REST request, s")
+    roadmap_max_nodes: int = Field(default=20_000, gt=0,
+                                   description="Largest PRM roadmap kept for re-queries, nodes")
+    roadmap_max_bytes: int = Field(default=16 << 20, gt=0,
+                                   description="Largest PRM roadmap kept per connection, bytes")
+    roadmap_total_bytes: int = Field(default=128 << 20, gt=0,
+                                     description="All kept PRM roadmaps together, bytes")
+    roadmap_idle_s: float = Field(default=300.0, gt=0,
+                                  description="A kept roadmap not queried for this long goes, s")
 
     # streaming
     frame_interval_s: float = Field(default=0.016, ge=0, description="Least time between frames")
