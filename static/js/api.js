@@ -1,6 +1,8 @@
 // The REST API: small fetch wrappers that turn a refusal (422 with {detail: [{loc, msg}]}, 413,
 // 404, a network failure) into an ApiError whose message a person can read.
 
+import { lang } from "./strings.js";
+
 export class ApiError extends Error {
   constructor(message, status = 0, errors = []) {
     super(message);
@@ -19,7 +21,8 @@ export function errorText(errors) {
 }
 
 export async function request(method, url, body) {
-  const opts = { method, headers: { Accept: "application/json" } };
+  // The page's language, so the server's descriptions and refusals come in it (docs/protocol.md).
+  const opts = { method, headers: { Accept: "application/json", "Accept-Language": lang() } };
   if (body !== undefined) {
     opts.headers["Content-Type"] = "application/json";
     opts.body = JSON.stringify(body);

@@ -1,8 +1,11 @@
 // The /ws/plan client. It only opens the socket, sends control messages, parses what arrives and
 // queues it; playback.js drains the queue once per animation frame and decides what to do.
 
+import { lang } from "./strings.js";
+
 export function planSocketUrl(loc = window.location) {
-  return `${loc.protocol === "https:" ? "wss" : "ws"}://${loc.host}/ws/plan`;
+  const query = lang() === "en" ? "" : `?lang=${lang()}`; // the server's refusals in the page's language
+  return `${loc.protocol === "https:" ? "wss" : "ws"}://${loc.host}/ws/plan${query}`;
 }
 
 export class PlanStream {

@@ -49,6 +49,10 @@ TEXTS: dict[str, str] = {
     "through it: the path keeps getting shorter (asymptotically optimal).":
         "RRT, které každému novému uzlu dá za rodiče nejlevnějšího souseda a sousedy přepojí přes "
         "něj: cesta se stále zkracuje (asymptoticky optimální).",
+    "Grows a tree from grid cells over the robot's position, preferring frontier cells that are "
+    "little explored: good in narrow, twisting corridors.":
+        "Pěstuje strom nad mřížkou buněk v poloze robota a dává přednost málo prozkoumaným buňkám "
+        "na hranici: hodí se do úzkých, klikatých chodeb.",
     # planner parameters
     "Free poses added before the first query attempt (later: a quarter of the roadmap, at least "
     "this many)":
@@ -73,6 +77,16 @@ TEXTS: dict[str, str] = {
     "Nodes closer than this count towards a node's density":
         "Uzly bližší než tato vzdálenost se počítají do hustoty uzlu",
     "Grow a second tree from the goal": "Pěstovat druhý strom i z cíle",
+    "Probability of steering towards the goal instead of near the chosen node":
+        "Pravděpodobnost, že pohyb povede k cíli místo do okolí vybraného uzlu",
+    "Side of the projection's grid cells (0: a twentieth of the bounds' longer side)":
+        "Strana buněk mřížky projekce (0: dvacetina delší strany hranic scény)",
+    "Probability of expanding a frontier (exterior) cell":
+        "Pravděpodobnost, že se rozšíří buňka na hranici (vnější buňka)",
+    "A motion that collides is kept up to the collision if its free part is at least this "
+    "fraction of it":
+        "Pohyb, který koliduje, se ponechá až po kolizi, je-li jeho volná část alespoň takový "
+        "podíl celku",
     "Neighbours considered: this times e(1 + 1/d) log n (1 is the theory's bound)":
         "Kolik sousedů se zvažuje: tolikrát e(1 + 1/d) log n (1 je mez z teorie)",
     "After the first path, keep improving it for this many iterations (0: stop at the first path)":
@@ -89,5 +103,6 @@ PARAM_LABELS: dict[str, str] = {
     "resolution": "Rozlišení", "shortcut": "Zkracování cesty", "range": "Dosah kroku",
     "goal_bias": "Tah k cíli", "density_radius": "Poloměr hustoty", "bidirectional": "Obousměrně",
     "flood_fill": "Test uzavřenosti", "rewire_factor": "Činitel přepojení",
-    "improve_iterations": "Iterace zlepšování",
+    "improve_iterations": "Iterace zlepšování", "cell_size": "Velikost buňky",
+    "border_fraction": "Podíl hranice", "min_valid_path_fraction": "Nejmenší volný podíl",
 }
