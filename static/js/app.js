@@ -24,7 +24,11 @@ export class App {
       draft: null,
       editProblem: null,
       validation: null,
+      validatedScene: null,
       validationError: null,
+      refusal: null,
+      loads: 0,
+      example: null,
       settings: { planner: "rrt-connect", params: {}, seed: 1 },
       speed: 200,
       overlays: { cspace: false, checks: false, bounds: false },
@@ -82,7 +86,7 @@ export class App {
   change(scenario, extra = {}) {
     if (!this.canEdit()) return;
     this.leaveRun();
-    this.store.set({ scenario, ...extra });
+    this.store.set({ scenario, refusal: null, ...extra });
     this.scheduleValidate();
     this.scheduleSave();
   }
@@ -108,7 +112,10 @@ export class App {
     if (this.state.mode === "drawing") this.store.send("cancel");
     this.leaveRun();
     const before = this.state.scenario;
-    this.store.set({ scenario: normalizeScenario(sc), selection: null, draft: null, editProblem: null, validation: null, run: null });
+    this.store.set({
+      scenario: normalizeScenario(sc), selection: null, draft: null, editProblem: null, validation: null,
+      run: null, refusal: null, loads: this.state.loads + 1, example: null,
+    });
     this.history.record(before);
     if (fit) this.fit();
     this.scheduleValidate(0);
@@ -145,7 +152,9 @@ export class App {
     }
   }
 
+  /** Pick a tool; during a run the tool buttons are disabled and so are their keys. */
   setTool(tool) {
+    if (!this.canEdit()) return;
     if (tool !== "polygon" && this.state.mode === "drawing") this.cancelDraft();
     this.store.set({ tool, selection: tool === "select" ? this.state.selection : null });
   }
@@ -223,7 +232,7 @@ export class App {
 
   // -- settings ----------------------------------------------------------------------------
   setSettings(patch) {
-    this.store.set({ settings: { ...this.state.settings, ...patch } });
+    this.store.set({ settings: { ...this.state.settings, ...patch }, refusal: null });
     this.scheduleSave();
   }
 
@@ -244,11 +253,12 @@ export class App {
 
   async validate() {
     const seq = ++this.validateSeq;
-    const scenario = clone(this.state.scenario);
+    const scene = this.state.scenario;
+    const scenario = clone(scene);
     try {
       const v = await api.validate(scenario);
       if (seq !== this.validateSeq) return;
-      this.store.set({ validation: v, validationError: null });
+      this.store.set({ validation: v, validatedScene: scene, validationError: null });
     } catch (e) {
       if (seq !== this.validateSeq) return;
       this.store.set({ validation: null, validationError: e.message });
@@ -262,6 +272,6 @@ export class App {
 
   saveNow() {
     const st = this.state;
-    saveSession({ scenario: st.scenario, settings: st.settings, speed: st.speed, overlays: st.overlays });
+    saveSession({ scenario: st.scenario, settings: st.settings, speed: st.speed, overlays: st.overlays, example: st.example });
   }
 }

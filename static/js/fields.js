@@ -1,5 +1,9 @@
 // Form fields with their ranges: a labelled number input (or checkbox) that shows its range and
-// unit, refuses values outside it with a visible message, and reports only valid values.
+// unit, refuses values outside it with a visible message, and reports only valid values. A refused
+// entry stays in the field (red, with the reason) until it is corrected or the value it stands for
+// changes elsewhere; `error` says what is wrong, so a form can refuse to run while one is.
+
+import { t } from "./strings.js";
 
 let uid = 0;
 
@@ -8,18 +12,22 @@ function niceName(name) {
 }
 
 /**
- * spec: {name, label?, type: "int"|"float"|"bool", min?, max?, unit?, description?, scale?}
+ * spec: {name, label?, what?, type: "int"|"float"|"bool", min?, max?, unit?, description?, scale?}
+ * `what` names the field in messages where the label alone is ambiguous ("start x").
  * `scale` converts the stored value to the shown one (e.g. 180/pi for degrees).
- * onChange(value) receives stored values only when valid.
+ * onChange(value) receives stored values only when valid; onCheck(error) is called when the field's
+ * error (a string, or null) changes. `problem(text)` adds a refusal the field cannot see by itself
+ * (one that depends on other fields, like xmax > xmin); null clears it.
  */
-export function numberField(spec, value, onChange) {
+export function numberField(spec, value, onChange, onCheck = () => {}) {
   const id = `f${++uid}-${spec.name}`;
   const wrap = document.createElement("div");
   wrap.className = "field";
   wrap.dataset.name = spec.name;
   const label = document.createElement("label");
   label.htmlFor = id;
-  label.textContent = (spec.label ?? niceName(spec.name)) + (spec.unit ? ` (${spec.unit})` : "");
+  const name = spec.label ?? niceName(spec.name);
+  label.textContent = name + (spec.unit ? ` (${spec.unit})` : "");
   if (spec.description) label.title = spec.description;
   wrap.appendChild(label);
 
@@ -34,7 +42,7 @@ export function numberField(spec, value, onChange) {
     input.addEventListener("change", () => onChange(input.checked));
     wrap.classList.add("field-bool");
     wrap.insertBefore(input, label);
-    return { el: wrap, input, set: (v) => { input.checked = Boolean(v); } };
+    return { el: wrap, input, label: spec.what ?? name, error: null, set: (v) => { input.checked = Boolean(v); } };
   }
   input.type = "number";
   input.inputMode = spec.type === "int" ? "numeric" : "decimal";
@@ -53,34 +61,56 @@ export function numberField(spec, value, onChange) {
   hint.textContent = range;
   wrap.appendChild(hint);
 
-  function check() {
+  let shown = value;   // the value the state last gave the field
+  let extra = null;    // a refusal from outside (depends on other fields)
+  let error = null;
+  const field = { el: wrap, input, label: spec.what ?? name, get error() { return error; } };
+
+  function ownError() {
     const raw = input.value.trim();
     const v = Number(raw);
-    let err = null;
-    if (raw === "" || !Number.isFinite(v)) err = "enter a number";
-    else if (spec.type === "int" && !Number.isInteger(v)) err = "must be a whole number";
-    else if (lo !== null && v < lo * scale - 1e-9) err = `must be at least ${round(lo * scale)}`;
-    else if (hi !== null && v > hi * scale + 1e-9) err = `must be at most ${round(hi * scale)}`;
-    else if (spec.exclusiveMin !== undefined && v <= spec.exclusiveMin * scale) err = `must be more than ${round(spec.exclusiveMin * scale)}`;
+    const at = (k) => round(k * scale);
+    if (raw === "" || !Number.isFinite(v)) return t("field.number", "enter a number");
+    if (spec.type === "int" && !Number.isInteger(v)) return t("field.whole", "must be a whole number");
+    if (lo !== null && v < lo * scale - 1e-9) return t("field.min", `must be at least ${at(lo)}`, { min: at(lo) });
+    if (hi !== null && v > hi * scale + 1e-9) return t("field.max", `must be at most ${at(hi)}`, { max: at(hi) });
+    if (spec.exclusiveMin !== undefined && v <= spec.exclusiveMin * scale) {
+      return t("field.more", `must be more than ${at(spec.exclusiveMin)}`, { min: at(spec.exclusiveMin) });
+    }
+    return null;
+  }
+
+  function check() {
+    const own = ownError();
+    const err = own ?? extra;
     wrap.classList.toggle("invalid", Boolean(err));
     input.setAttribute("aria-invalid", err ? "true" : "false");
     hint.textContent = err ?? range;
-    return err ? null : v / scale;
+    if (err !== error) { error = err; onCheck(err); }
+    return own ? null : Number(input.value) / scale;
   }
   input.addEventListener("change", () => {
     const v = check();
     if (v !== null) onChange(spec.type === "int" ? Math.round(v) : v);
   });
   input.addEventListener("input", check);
-  return {
-    el: wrap,
-    input,
-    set(v) {
-      if (document.activeElement === input) return;
-      input.value = show(v);
-      check();
-    },
+  field.value = () => check();
+  field.problem = (text) => { extra = text; check(); };
+  /** Show the state's value `v`; a refused entry stays until `v` changes, or with `force`. */
+  field.set = (v, force = false) => {
+    if (document.activeElement === input && !force) return;
+    if (error && v === shown && !force) return;
+    shown = v;
+    extra = null;
+    input.value = show(v);
+    check();
   };
+  return field;
+}
+
+/** Of `fields` ({name: field}), those holding a refused entry: [{name, label, error}]. */
+export function fieldProblems(fields) {
+  return Object.entries(fields).filter(([, f]) => f.error).map(([name, f]) => ({ name, label: f.label, error: f.error }));
 }
 
 export function selectField(name, labelText, options, value, onChange) {

@@ -16,26 +16,56 @@ export class Library {
 
   async loadExamples(select, summary) {
     this.select = select;
+    this.summary = summary;
     try {
       this.examples = await api.examples();
     } catch (e) {
       this.app.message(`examples unavailable: ${e.message}`, "error");
       return;
     }
-    select.replaceChildren(...this.examples.map((ex) => {
+    // The scene shown is an example only while it is that example, untouched: otherwise "custom".
+    const custom = document.createElement("option");
+    custom.value = "";
+    custom.disabled = true;
+    custom.textContent = t("example.custom", "custom scene");
+    select.replaceChildren(custom, ...this.examples.map((ex) => {
       const o = document.createElement("option");
       o.value = ex.name;
       o.textContent = `${ex.name}${ex.solvable === false ? " (unsolvable)" : ""}`;
       o.title = ex.description ?? "";
       return o;
     }));
-    const show = () => {
-      const ex = this.examples.find((x) => x.name === select.value);
-      summary.textContent = ex ? `${ex.description ?? ""} Robot: ${ex.model}.` : "";
-    };
-    select.addEventListener("change", show);
-    this.showSummary = show;
-    show();
+    select.addEventListener("change", () => this.preview());
+    this.app.store.subscribe((state) => this.sync(state));
+    this.sync(this.app.state, true);
+  }
+
+  /** The example the scene is, or null: the one opened last, if nothing changed since. */
+  shownExample(state) {
+    const ex = state.example;
+    return ex && JSON.stringify(state.scenario) === ex.key ? ex.name : null;
+  }
+
+  /** Keep the dropdown and its description on what the scene is (unless it is being used). */
+  sync(state, force = false) {
+    if (!this.select || (!force && state.scenario === this.synced)) return;
+    if (document.activeElement === this.select) return;
+    this.synced = state.scenario;
+    const name = this.shownExample(state);
+    this.select.value = name ?? "";
+    const ex = this.examples.find((x) => x.name === name);
+    const model = state.scenario.robot.model;
+    this.summary.textContent = ex
+      ? `${ex.description ?? ""} ${t("example.robot", `Robot: ${ex.model}.`, { model: ex.model })}`
+      : t("example.custom_summary", `A scene of your own, not one of the examples. Robot: ${model}.`, { model });
+  }
+
+  /** An example picked in the dropdown but not opened yet: say so, with what it holds. */
+  preview() {
+    const ex = this.examples.find((x) => x.name === this.select.value);
+    if (!ex) return;
+    this.summary.textContent = t("example.preview", `Open loads ${ex.name}: ${ex.description ?? ""} Robot: ${ex.model}.`,
+      { name: ex.name, description: ex.description ?? "", model: ex.model });
   }
 
   async openExample(name) {
@@ -43,7 +73,8 @@ export class Library {
     try {
       const sc = await api.example(name);
       this.app.loadScenario(sc);
-      if (this.select) { this.select.value = name; this.showSummary?.(); }
+      this.app.store.set({ example: { name, key: JSON.stringify(this.app.state.scenario) } });
+      this.sync(this.app.state, true);
       this.app.message(t("msg.example_opened", `example ${name} opened`, { name }));
     } catch (e) {
       this.app.message(`could not open ${name}: ${e.message}`, "error");

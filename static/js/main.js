@@ -2,7 +2,7 @@
 // an example), build forms, controller, keys and panels, and run the frame loop. Exposes a
 // read-only `window.pathviz` handle with getters for tests and the curious.
 
-import { api } from "./api.js";
+import { api, request } from "./api.js";
 import { App } from "./app.js";
 import { worldToScreen } from "./camera.js";
 import { compareHref } from "./compare/source.js";
@@ -14,9 +14,10 @@ import { Library } from "./library.js";
 import { MenuButton } from "./menu.js";
 import { animating } from "./paint_run.js";
 import { Panels } from "./panels.js";
-import { PlannerForm, paramsFor } from "./planner_form.js";
+import { PlannerForm, paramsFor, withCaps } from "./planner_form.js";
 import { SPEEDS } from "./playback.js";
 import { modelInfo, RobotForm } from "./robot_form.js";
+import { RunCheck } from "./runcheck.js";
 import { Runner } from "./runner.js";
 import { defaultScenario, normalizeScenario, scenarioProblems, setBounds, setPose, setRobot } from "./scene.js";
 import { loadSession } from "./storage.js";
@@ -41,10 +42,12 @@ async function boot() {
   const canvas = document.getElementById("scene");
   const ctx = canvas.getContext("2d", { alpha: false });
   const app = new App();
-  const [models, planners] = await Promise.all([
+  const [models, offered, limits] = await Promise.all([
     fetchOr(api.models, FALLBACK_MODELS, app, "robot models"),
     fetchOr(api.planners, [], app, "planners"),
+    fetchOr(() => request("GET", "/api/limits"), null, app, "the server's limits"),
   ]);
+  const planners = withCaps(offered, limits?.params);
   const modelList = (Array.isArray(models) ? models : models.models ?? []).map(modelInfo);
   const runner = new Runner(app, planners);
   const library = new Library(app, planners);
@@ -54,7 +57,7 @@ async function boot() {
   // Scene and settings: a share link wins, then the saved session, then an example.
   const session = loadSession();
   if (session?.scenario && !scenarioProblems(session.scenario).length) {
-    app.store.set({ scenario: normalizeScenario(session.scenario) });
+    app.store.set({ scenario: normalizeScenario(session.scenario), example: session.example ?? null });
     if (session.overlays) app.store.set({ overlays: { ...app.state.overlays, ...session.overlays } });
     if (session.speed === null || SPEEDS.includes(session.speed)) app.store.set({ speed: session.speed });
   }
@@ -83,6 +86,7 @@ async function boot() {
     pose: (which, pose) => app.edit(setPose(app.state.scenario, which, pose)),
     bounds: (b) => { if (app.edit(setBounds(app.state.scenario, b))) app.fit(); },
     scenario: () => app.state.scenario,
+    checked: () => app.store.touch({ forms: true }),
   });
   const plannerForm = new PlannerForm(document.getElementById("planner-form"), planners, {
     planner: (name) => {
@@ -92,7 +96,10 @@ async function boot() {
     },
     param: (name, value) => app.setSettings({ params: { ...app.state.settings.params, [name]: value } }),
     seed: (seed) => app.setSettings({ seed }),
+    checked: () => app.store.touch({ forms: true }),
   });
+  const runCheck = new RunCheck(root, [robotForm, plannerForm], modelList);
+  runner.blockers = () => runCheck.reasons(app.state);
 
   // Commands, shared by buttons and keys.
   const helpDialog = document.getElementById("help-dialog");
@@ -187,6 +194,7 @@ async function boot() {
   let last = performance.now();
   let seen = -1;
   let panelsAt = 0;
+  let loads = -1;
   const work = new Float32Array(1 << 15);
   let frames = 0;
   function frame(now) {
@@ -212,8 +220,11 @@ async function boot() {
       panelsAt = now;
       panels.render(st, runner, app.history);
       const running = st.mode === "planning" || st.mode === "paused";
-      robotForm.render(st.scenario, running);
-      plannerForm.render(st.settings, running);
+      const loaded = st.loads !== loads;  // a new scene: its values replace refused entries
+      loads = st.loads;
+      robotForm.render(st.scenario, running, loaded);
+      plannerForm.render(st.settings, running, loaded);
+      runCheck.render(st);
     }
     work[frames++ % work.length] = performance.now() - t0;
     requestAnimationFrame(frame);
@@ -235,6 +246,8 @@ async function boot() {
     get settings() { return JSON.parse(JSON.stringify(app.state.settings)); },
     get speed() { return app.state.speed; },
     get runState() { return app.state.runState; },
+    /** Why a run cannot start now (refused fields, scene problems); empty when it can. */
+    get blockers() { return runCheck.reasons(app.state); },
     get received() { return app.state.run ? app.state.run.received : 0; },
     /** A copy of the run's event log (as received). */
     get events() { return app.state.run ? app.state.run.events.slice() : []; },

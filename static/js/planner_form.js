@@ -1,7 +1,8 @@
-// The planner form, built from GET /api/planners: the planner, each declared parameter with its
-// range and unit, and the seed (with a dice button for a fresh one).
+// The planner form, built from GET /api/planners and GET /api/limits: the planner, each declared
+// parameter with its range (the budgets capped by this server) and unit, and the seed (with a dice
+// button for a fresh one). A field holding a refused entry is listed by `problems()`.
 
-import { numberField, selectField } from "./fields.js";
+import { fieldProblems, numberField, selectField } from "./fields.js";
 import { t } from "./strings.js";
 
 export const MAX_SEED = 2 ** 31 - 1;
@@ -12,6 +13,21 @@ export function randomSeed() {
   return a[0] % MAX_SEED;
 }
 
+/**
+ * `planners` with each budget's range and default lowered to this server's cap (`caps`: the
+ * `params` of GET /api/limits), so that the form offers exactly what a run may ask for.
+ */
+export function withCaps(planners, caps = {}) {
+  return planners.map((pl) => ({
+    ...pl,
+    params: pl.params.map((p) => {
+      const cap = caps[p.name];
+      if (typeof cap !== "number") return p;
+      return { ...p, max: p.max === null || p.max === undefined ? cap : Math.min(p.max, cap), default: Math.min(p.default, cap) };
+    }),
+  }));
+}
+
 /** Defaults of `planner` overridden by the values in `params` that it declares. */
 export function paramsFor(planner, params = {}) {
   const out = {};
@@ -20,7 +36,7 @@ export function paramsFor(planner, params = {}) {
 }
 
 export class PlannerForm {
-  /** handlers: {planner(name), param(name, value), seed(seed)} */
+  /** handlers: {planner(name), param(name, value), seed(seed), checked()} */
   constructor(el, planners, handlers) {
     this.el = el;
     this.planners = planners;
@@ -29,12 +45,13 @@ export class PlannerForm {
     this.fields = {};
   }
 
-  render(settings, locked = false) {
+  /** `force`: show the settings even over refused entries (new settings were loaded). */
+  render(settings, locked = false, force = false) {
     if (!this.planners.length) return;
     if (settings.planner !== this.key) this.build(settings);
     for (const [name, f] of Object.entries(this.fields)) {
-      if (name === "seed") f.set(settings.seed);
-      else if (name !== "planner") f.set(settings.params[name]);
+      if (name === "seed") f.set(settings.seed, force);
+      else if (name !== "planner") f.set(settings.params[name], force);
       else f.set(settings.planner);
     }
     this.el.querySelectorAll("input, select, button").forEach((e) => { e.disabled = locked; });
@@ -58,7 +75,7 @@ export class PlannerForm {
     const seedRow = document.createElement("div");
     seedRow.className = "row seed-row";
     const seed = numberField({ name: "seed", type: "int", min: 0, max: MAX_SEED, description: "The same seed gives the same run" },
-      settings.seed, (v) => this.h.seed(v));
+      settings.seed, (v) => this.h.seed(v), () => this.h.checked?.());
     const dice = document.createElement("button");
     dice.type = "button";
     dice.className = "dice";
@@ -73,10 +90,15 @@ export class PlannerForm {
     const grid = document.createElement("div");
     grid.className = "params";
     for (const p of planner.params) {
-      const f = numberField(p, settings.params[p.name], (v) => this.h.param(p.name, v));
+      const f = numberField(p, settings.params[p.name], (v) => this.h.param(p.name, v), () => this.h.checked?.());
       this.fields[p.name] = f;
       grid.appendChild(f.el);
     }
     this.el.appendChild(grid);
+  }
+
+  /** The fields holding a refused entry: [{name, label, error}]. */
+  problems() {
+    return fieldProblems(this.fields);
   }
 }

@@ -1,11 +1,13 @@
 // The robot form, built from GET /api/models: model, footprint (disc or box), turning radius and
-// trailer within each model's ranges, and the numbers of the bounds, start and goal.
+// trailer within each model's ranges, and the numbers of the bounds, start and goal. Bounds whose
+// maximum is not above their minimum are refused in the field; `problems()` lists refused entries.
 
 import { boxFootprint, describeFootprint, discFootprint } from "./geometry.js";
-import { numberField, selectField } from "./fields.js";
+import { fieldProblems, numberField, selectField } from "./fields.js";
 import { t as tr } from "./strings.js";
 
 const DEG = 180 / Math.PI;
+const BOUNDS = ["xmin", "ymin", "xmax", "ymax"];
 const CARS = new Set(["dubins", "reeds_shepp", "trailer"]);
 const MODEL_LABELS = {
   holonomic: "Holonomic", diff_drive: "Differential drive", dubins: "Dubins car",
@@ -43,7 +45,7 @@ const DEFAULT_TRAILER = {
 };
 
 export class RobotForm {
-  /** handlers: {robot(robot), pose(which, pose), bounds(bounds)} */
+  /** handlers: {robot(robot), pose(which, pose), bounds(bounds), scenario(), checked()} */
   constructor(el, models, handlers) {
     this.el = el;
     this.models = models;
@@ -52,12 +54,15 @@ export class RobotForm {
     this.fields = {};
   }
 
-  /** Show the scenario's robot, poses and bounds; `locked` disables the fields (during runs). */
-  render(sc, locked = false) {
+  /**
+   * Show the scenario's robot, poses and bounds; `locked` disables the fields (during runs);
+   * `force` shows them over refused entries (a new scene was loaded).
+   */
+  render(sc, locked = false, force = false) {
     const shape = describeFootprint(sc.robot.footprint);
     const key = `${sc.robot.model}|${shape.shape}|${Boolean(sc.robot.trailer)}`;
     if (key !== this.key) this.build(sc, shape, key);
-    else this.update(sc, shape);
+    else this.update(sc, shape, force);
     if (locked !== this.locked) {
       this.locked = locked;
       this.el.querySelectorAll("input, select").forEach((e) => { e.disabled = locked; });
@@ -89,15 +94,15 @@ export class RobotForm {
     add("shape", selectField("shape", tr("form.footprint", "Footprint"), shapes, shape.shape, (v) => this.h.robot(this.withShape(sc.robot, v))));
     const fp = (patch) => this.h.robot({ ...this.current().robot, footprint: footprintFrom({ ...describeFootprint(this.current().robot.footprint), ...patch }) });
     if (shape.shape === "disc") {
-      add("radius", numberField({ name: "radius", type: "float", min: 0.05, max: 50, unit: "m", description: "Radius of the disc robot" }, shape.radius, (v) => fp({ radius: v })));
+      add("radius", this.num({ name: "radius", type: "float", min: 0.05, max: 50, unit: "m", description: "Radius of the disc robot" }, shape.radius, (v) => fp({ radius: v })));
     } else if (shape.shape === "box") {
-      add("length", numberField({ name: "length", type: "float", min: 0.1, max: 100, unit: "m", description: "Length of the robot" }, shape.length, (v) => fp({ length: v })));
-      add("width", numberField({ name: "width", type: "float", min: 0.1, max: 100, unit: "m", description: "Width of the robot" }, shape.width, (v) => fp({ width: v })));
-      add("rear", numberField({ name: "rear", label: "Rear overhang", type: "float", min: 0, max: 100, unit: "m", description: "Distance from the back of the robot to its reference point (the rear axle for cars)" }, shape.rear, (v) => fp({ rear: v })));
+      add("length", this.num({ name: "length", type: "float", min: 0.1, max: 100, unit: "m", description: "Length of the robot" }, shape.length, (v) => fp({ length: v })));
+      add("width", this.num({ name: "width", type: "float", min: 0.1, max: 100, unit: "m", description: "Width of the robot" }, shape.width, (v) => fp({ width: v })));
+      add("rear", this.num({ name: "rear", label: "Rear overhang", type: "float", min: 0, max: 100, unit: "m", description: "Distance from the back of the robot to its reference point (the rear axle for cars)" }, shape.rear, (v) => fp({ rear: v })));
     }
     if (info.turning) {
       const t = info.turning;
-      add("turning_radius", numberField({ name: "turning_radius", type: "float", min: t.min, max: t.max, exclusiveMin: t.exclusiveMin, unit: "m", description: "Minimum turning radius of the rear-axle centre" },
+      add("turning_radius", this.num({ name: "turning_radius", type: "float", min: t.min, max: t.max, exclusiveMin: t.exclusiveMin, unit: "m", description: "Minimum turning radius of the rear-axle centre" },
         robot.turning_radius ?? t.default, (v) => this.h.robot({ ...this.current().robot, turning_radius: v })));
     }
     if (robot.model === "trailer" && robot.trailer) this.buildTrailer(add, info.trailer ?? {});
@@ -112,14 +117,14 @@ export class RobotForm {
       this.h.robot({ ...r, trailer: { ...r.trailer, ...patch } });
     };
     const tshape = () => describeFootprint(this.current().robot.trailer.footprint);
-    add("hitch_offset", numberField({ name: "hitch_offset", type: "float", ...lim("hitch_offset", [0, 100]), unit: "m", description: "Hitch point behind the car's rear axle" }, 0, (v) => set({ hitch_offset: v })));
-    add("hitch_length", numberField({ name: "hitch_length", type: "float", ...lim("hitch_length", [0.1, 100]), unit: "m", description: "Hitch point to trailer axle" }, 0, (v) => set({ hitch_length: v })));
-    add("max_hitch_angle", numberField({ name: "max_hitch_angle", type: "float", min: 1 / DEG, max: Math.min(89 / DEG, ranges.max_hitch_angle?.max ?? 1.5), unit: "°", scale: DEG, description: "Jack-knife limit of the hitch angle" }, 0, (v) => set({ max_hitch_angle: v })));
-    add("trailer_length", numberField({ name: "trailer_length", label: "Trailer length", type: "float", min: 0.1, max: 100, unit: "m" }, 0, (v) => {
+    add("hitch_offset", this.num({ name: "hitch_offset", type: "float", ...lim("hitch_offset", [0, 100]), unit: "m", description: "Hitch point behind the car's rear axle" }, 0, (v) => set({ hitch_offset: v })));
+    add("hitch_length", this.num({ name: "hitch_length", type: "float", ...lim("hitch_length", [0.1, 100]), unit: "m", description: "Hitch point to trailer axle" }, 0, (v) => set({ hitch_length: v })));
+    add("max_hitch_angle", this.num({ name: "max_hitch_angle", type: "float", min: 1 / DEG, max: Math.min(89 / DEG, ranges.max_hitch_angle?.max ?? 1.5), unit: "°", scale: DEG, description: "Jack-knife limit of the hitch angle" }, 0, (v) => set({ max_hitch_angle: v })));
+    add("trailer_length", this.num({ name: "trailer_length", label: "Trailer length", type: "float", min: 0.1, max: 100, unit: "m" }, 0, (v) => {
       const s = tshape();
       set({ footprint: boxFootprint(v, s.width ?? 1.8, s.rear ?? 1) });
     }));
-    add("trailer_width", numberField({ name: "trailer_width", label: "Trailer width", type: "float", min: 0.1, max: 100, unit: "m" }, 0, (v) => {
+    add("trailer_width", this.num({ name: "trailer_width", label: "Trailer width", type: "float", min: 0.1, max: 100, unit: "m" }, 0, (v) => {
       const s = tshape();
       set({ footprint: boxFootprint(s.length ?? 3, v, s.rear ?? 1) });
     }));
@@ -143,7 +148,8 @@ export class RobotForm {
         this.h.pose(which, p);
       };
       const mk = (name, k, spec) => {
-        const f = numberField({ name: `${which}_${name}`, type: "float", ...spec }, 0, (v) => setK(k, v));
+        const what = `${tr(`label.${which}`, which)} ${spec.label}`;
+        const f = this.num({ name: `${which}_${name}`, what, type: "float", ...spec }, 0, (v) => setK(k, v));
         this.fields[`${which}_${name}`] = f;
         row.appendChild(f.el);
       };
@@ -159,44 +165,64 @@ export class RobotForm {
     const row = document.createElement("div");
     row.className = "row";
     this.el.appendChild(row);
-    ["xmin", "ymin", "xmax", "ymax"].forEach((name, k) => {
-      const f = numberField({ name, type: "float", unit: "m" }, 0, (v) => {
-        const b = this.current().bounds.slice();
-        b[k] = v;
-        if (b[2] > b[0] && b[3] > b[1]) this.h.bounds(b);
-      });
+    BOUNDS.forEach((name, k) => {
+      const f = this.num({ name, type: "float", unit: "m" }, 0, () => this.boundsChanged(k));
       this.fields[name] = f;
       row.appendChild(f.el);
     });
   }
 
-  update(sc, shape) {
+  update(sc, shape, force = false) {
     this.sc = sc;
     const f = this.fields;
     const r = sc.robot;
-    f.model?.set(r.model);
-    f.shape?.set(shape.shape);
-    f.radius?.set(shape.radius);
-    f.length?.set(shape.length);
-    f.width?.set(shape.width);
-    f.rear?.set(shape.rear);
-    f.turning_radius?.set(r.turning_radius);
+    f.model?.set(r.model, force);
+    f.shape?.set(shape.shape, force);
+    f.radius?.set(shape.radius, force);
+    f.length?.set(shape.length, force);
+    f.width?.set(shape.width, force);
+    f.rear?.set(shape.rear, force);
+    f.turning_radius?.set(r.turning_radius, force);
     if (r.trailer) {
       const ts = describeFootprint(r.trailer.footprint);
-      f.hitch_offset?.set(r.trailer.hitch_offset);
-      f.hitch_length?.set(r.trailer.hitch_length);
-      f.max_hitch_angle?.set(r.trailer.max_hitch_angle);
-      f.trailer_length?.set(ts.length);
-      f.trailer_width?.set(ts.width);
+      f.hitch_offset?.set(r.trailer.hitch_offset, force);
+      f.hitch_length?.set(r.trailer.hitch_length, force);
+      f.max_hitch_angle?.set(r.trailer.max_hitch_angle, force);
+      f.trailer_length?.set(ts.length, force);
+      f.trailer_width?.set(ts.width, force);
     }
     for (const which of ["start", "goal"]) {
-      ["x", "y", "theta", "hitch"].forEach((n, k) => f[`${which}_${n}`]?.set(sc[which][k]));
+      ["x", "y", "theta", "hitch"].forEach((n, k) => f[`${which}_${n}`]?.set(sc[which][k], force));
     }
-    ["xmin", "ymin", "xmax", "ymax"].forEach((n, k) => f[n]?.set(sc.bounds[k]));
+    BOUNDS.forEach((n, k) => f[n]?.set(sc.bounds[k], force));
   }
 
   current() {
     return this.h.scenario();
+  }
+
+  num(spec, value, onChange) {
+    return numberField(spec, value, onChange, () => this.h.checked?.());
+  }
+
+  /** The fields holding a refused entry: [{name, label, error}]. */
+  problems() {
+    return fieldProblems(this.fields);
+  }
+
+  /** A bounds field changed: apply the four entries, or refuse the one making a max <= its min. */
+  boundsChanged(k) {
+    const b = BOUNDS.map((n) => this.fields[n].value());
+    for (const n of BOUNDS) this.fields[n].problem(null);
+    let ok = b.every((v) => v !== null);
+    for (const axis of [0, 1]) {
+      const [lo, hi] = [b[axis], b[axis + 2]];
+      if (lo === null || hi === null || hi > lo) continue;
+      ok = false;
+      if (k === axis) this.fields[BOUNDS[k]].problem(tr("field.below", `must be < ${BOUNDS[axis + 2]} (${hi})`, { other: BOUNDS[axis + 2], value: hi }));
+      else this.fields[BOUNDS[axis + 2]].problem(tr("field.above", `must be > ${BOUNDS[axis]} (${lo})`, { other: BOUNDS[axis], value: lo }));
+    }
+    if (ok) this.h.bounds(b);
   }
 
   withModel(sc, model) {

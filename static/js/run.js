@@ -147,11 +147,14 @@ export class Run {
     return sampleCount(path, this.meta.resolution || 0.1, this.meta.rho || 0);
   }
 
-  /** The statistics to show at the cursor: exact figures once the whole run is applied. */
+  /**
+   * The statistics to show at the cursor: exact figures once the whole run is applied. A stopped
+   * run's last events were never sent, so it shows what was drawn (`server`: the planner's figures).
+   */
   stats() {
     const c = this.counts;
     const done = this.finished && this.cursor === this.events.length;
-    const s = done ? this.finished.stats : null;
+    const s = done && this.finished.status !== "stopped" ? this.finished.stats : null;
     return {
       iterations: s ? s.iterations : c.iterations,
       nodes: s ? s.nodes : c.nodes,
@@ -161,6 +164,7 @@ export class Run {
       rejected: c.rejected,
       elapsed_s: this.elapsed,
       path_length: this.solution ? this.solution.length : null,
+      server: done ? this.finished.stats : null,
     };
   }
 

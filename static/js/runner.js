@@ -20,6 +20,8 @@ export class Runner {
     this.playback = new Playback();
     this.drive = null;
     this.stopTimer = null;
+    /** The reasons a run cannot start now (set by the page: refused fields, an invalid scene). */
+    this.blockers = () => [];
     app.onLeaveRun = (cancel) => this.discard(cancel);
   }
 
@@ -37,6 +39,12 @@ export class Runner {
     const st = this.state;
     if (st.mode === "drawing") this.app.cancelDraft();
     if (!this.store.can("run")) return false;
+    const why = this.blockers();
+    if (why.length) {
+      const list = why.join("; ");
+      this.app.message(t("msg.blocked", `not run: ${list}`, { why: list }), "error");
+      return false;
+    }
     const planner = this.planner();
     if (!planner) {
       this.app.message("no planners available: the server's list of planners could not be read", "error");
@@ -50,7 +58,7 @@ export class Runner {
       resolution: params.resolution, rho: st.validation?.robot_radius ?? 0,
     });
     this.store.send("run");
-    this.store.set({ run, runState: "connecting", drive: null, selection: null });
+    this.store.set({ run, runState: "connecting", drive: null, selection: null, refusal: null });
     if (paused) this.store.send("pause");
     this.stream.start({
       scenario: clone(st.scenario), planner: planner.name, params, seed: st.settings.seed,
@@ -209,6 +217,7 @@ export class Runner {
         const loc = (msg.loc ?? []).filter((p) => p !== "body").join(".");
         const where = loc && !String(msg.message).includes(loc) ? ` (${loc})` : "";
         this.app.message(`the server refused the run${where}: ${msg.message}`, "error");
+        this.store.set({ refusal: `${msg.message}${where}` });
         if (run && !run.received && (this.state.mode === "planning" || this.state.mode === "paused")) {
           this.stream.close();
           this.store.send("fail");
@@ -243,7 +252,16 @@ export class Runner {
     const words = english ? t(`msg.${r.status}`, english) : r.status;
     const len = r.stats?.path_length != null ? `: ${r.stats.path_length.toFixed(2)} m` : "";
     const why = r.reason && r.reason !== words && lang() === "en" ? ` (${r.reason})` : "";
-    this.app.message(`${words}${len}${why}`, r.status === "solved" ? "success" : "info");
+    this.app.message(`${words}${len}${why}${unsent(run)}`, r.status === "solved" ? "success" : "info");
     this.store.set({ runState: "done" });
   }
+}
+
+/** After Stop: the statistics show what was drawn; say what the planner had reached besides. */
+function unsent(run) {
+  const srv = run.stats().server;
+  const c = run.counts;
+  if (run.finished?.status !== "stopped" || !srv || (srv.nodes === c.nodes && srv.iterations === c.iterations)) return "";
+  const vars = { nodes: c.nodes, iterations: c.iterations, server_nodes: srv.nodes, server_iterations: srv.iterations };
+  return t("msg.unsent", `; shown: the ${c.nodes} nodes and ${c.iterations} iterations received, of the planner's ${srv.nodes} nodes and ${srv.iterations} iterations (the rest was not sent before it stopped)`, vars);
 }

@@ -63,6 +63,17 @@ const STRINGS = {
     "msg.started": "{planner} spuštěn (seed {seed})", "msg.solved": "cesta nalezena", "msg.no_path": "cesta nenalezena",
     "msg.stopped": "zastaveno", "msg.example_opened": "příklad {name} otevřen", "msg.stopping": "zastavuji…",
     "msg.no_drive": "zatím není cesta, po které jet", "msg.copied": "odkaz zkopírován",
+    // form fields, reasons a run cannot start, the example shown
+    "field.number": "zadejte číslo", "field.whole": "musí být celé číslo", "field.min": "musí být alespoň {min}",
+    "field.max": "smí být nejvýše {max}", "field.more": "musí být větší než {min}",
+    "field.below": "musí být < {other} ({value})", "field.above": "musí být > {other} ({value})",
+    "why.model": "tento server nemá plánovač pro model {model}", "why.head": "Spustit nelze, dokud neopravíte",
+    "status.blocked": "Spustit nelze, nejdřív opravte", "status.refused": "server běh odmítl: {why}",
+    "msg.blocked": "nespuštěno: {why}",
+    "msg.unsent": "; zobrazeno je {nodes} přijatých uzlů a {iterations} iterací z {server_nodes} uzlů a {server_iterations} iterací plánovače (zbytek už před zastavením nebyl odeslán)",
+    "example.custom": "vlastní scéna", "example.robot": "Robot: {model}.",
+    "example.custom_summary": "Vlastní scéna, žádný z příkladů. Robot: {model}.",
+    "example.preview": "Tlačítko Otevřít načte {name}: {description} Robot: {model}.",
     // the comparison page (/cs/compare) and the applet's button to it
     "compare": "Porovnat plánovače…", "compare.title": "Porovnat plánovače na této scéně: vedle sebe a pro mnoho seedů",
     "cmp.title": "Porovnání plánovačů", "cmp.back": "Zpět do appletu", "cmp.loading": "Načítám scénu…",

@@ -99,10 +99,11 @@ def test_colliding_start_is_shown_and_refused(applet):
     applet.wait("p.startFree === false")
     expect(applet.page.locator("#problems")).to_contain_text("start")
     expect(applet.page.locator("#problems")).to_contain_text("collides with obstacle 2")
-    applet.command("run")
+    expect(applet.page.locator("[data-command=run]")).to_be_disabled()  # with the reason shown
+    applet.page.keyboard.press("r")
     applet.wait("p.message && p.message.level === 'error' && p.mode === 'idle'")
-    expect(applet.page.locator("#toast")).to_contain_text("refused")
-    expect(applet.page.locator("#toast")).to_contain_text("start")
+    expect(applet.page.locator("#toast")).to_contain_text("not run")
+    expect(applet.page.locator("#toast")).to_contain_text("collides with obstacle 2")
     applet.screenshot("editing-colliding-start")
 
 
