@@ -22,8 +22,8 @@ import { Runner } from "./runner.js";
 import { defaultScenario, normalizeScenario, scenarioProblems, setBounds, setPose, setRobot } from "./scene.js";
 import { loadSession } from "./storage.js";
 import { localize, t } from "./strings.js";
-import { draw } from "./view.js";
 import { Tools } from "./tools.js";
+import { draw } from "./view.js";
 
 const FALLBACK_MODELS = [{ name: "holonomic" }, { name: "diff_drive" }];
 
@@ -150,6 +150,9 @@ async function boot() {
       location.assign(compareHref(app.state.scenario, app.state.settings));
     },
   };
+  const tools = new Tools(app, runner, root);
+  const exportMenu = new MenuButton(document.getElementById("export-button"), document.getElementById("export-menu"));
+  Object.assign(commands, tools.commands(), new Exporter(app, canvas, root).commands(), { exportMenu: () => exportMenu.toggle() });
   root.addEventListener("click", (e) => {
     const b = e.target.closest("button");
     if (!b || b.disabled) return;
@@ -157,9 +160,6 @@ async function boot() {
     else if (b.dataset.tool) app.setTool(b.dataset.tool);
     else if (b.dataset.overlay) app.setOverlay(b.dataset.overlay, !app.state.overlays[b.dataset.overlay]);
   });
-  const tools = new Tools(app, runner, root);
-  const exportMenu = new MenuButton(document.getElementById("export-button"), document.getElementById("export-menu"));
-  Object.assign(commands, tools.commands(), new Exporter(app, canvas, root).commands(), { exportMenu: () => exportMenu.toggle() });
   document.getElementById("upload").addEventListener("change", (e) => {
     const f = e.target.files[0];
     if (f) library.upload(f);
@@ -202,6 +202,7 @@ async function boot() {
     const dt = now - last;
     last = now;
     runner.tick(now, dt);
+    tools.sync();
     const st = app.state;
     st.now = now;
     if (st.run || layer.front.run) {
@@ -210,7 +211,6 @@ async function boot() {
       if (layer.front.drawn !== before || layer.rebuilding) app.dirty = true;
     }
     if (app.dirty || animating(st.run, now)) {
-    tools.sync();
       app.dirty = false;
       draw(ctx, st, app.camera, layer);
     }
