@@ -70,3 +70,35 @@ def test_five_numbers_are_numpys_linear_percentiles(values: list[float]) -> None
     want = np.percentile(values, [0, 25, 50, 75, 100])
     assert list(got.values()) == pytest.approx(list(want), rel=1e-9, abs=1e-6)
     assert got["min"] <= got["q1"] <= got["median"] <= got["q3"] <= got["max"]
+
+
+def test_csv_has_a_row_per_run_and_reads_back() -> None:
+    import csv
+    import io
+
+    from pathviz.compare import CSV_COLUMNS, to_csv
+
+    runs = [_fig("a", True, 10, 2.5), RunFigures("b", 3, "no_path", 'no path found: "x", y',
+                                                 None, 1, 0, 1, 4, 0.5)]
+    text = to_csv(runs)
+    assert text.endswith("\r\n")
+    rows = list(csv.DictReader(io.StringIO(text)))
+    assert list(rows[0]) == list(CSV_COLUMNS)
+    assert (rows[0]["solved"], rows[0]["path_length"]) == ("true", "2.5")
+    assert (rows[1]["solved"], rows[1]["path_length"]) == ("false", "")
+    assert rows[1]["reason"] == 'no path found: "x", y'
+
+
+@pytest.mark.parametrize(("argv", "words"), [
+    (["--planner", "rrt", "--planner", "rrt"], "listed once"),
+    (["--planner", "bfs"], "unknown planner"),
+    (["--seeds", "0"], "--seeds from 1"),
+    (["--set", "samples=10", "--planner", "rrt"], "no chosen planner has this parameter"),
+    (["--set", "range=-1"], "params.range"),
+])
+def test_pathviz_compare_refuses_bad_input_with_exit_2(argv: list[str], words: str,
+                                                       capsys: pytest.CaptureFixture[str]) -> None:
+    from pathviz.cli import main
+
+    assert main(["compare", "open_holonomic", *argv]) == 2
+    assert words in capsys.readouterr().err

@@ -66,6 +66,29 @@ def _cusps(paths) -> int:  # type: ignore[no-untyped-def]
     return sum(1 for a, b in zip(dirs, dirs[1:], strict=False) if a != b)
 
 
+def _compare(args: argparse.Namespace) -> int:
+    from pathviz.compare import Entry, compare, describe, summarize, to_csv
+
+    scenario = _load(args.scenario)
+    classes = [get_planner(n) for n in args.planner or ["rrt-connect", "rrt"]]
+    if len({c.name for c in classes}) < len(classes):
+        raise ScenarioError.at(["planner"], "each planner may be listed once")
+    if not 1 <= args.seeds <= 10_000 or args.first_seed < 0:
+        raise ScenarioError.at(["seeds"], "--seeds from 1 to 10000, --first-seed 0 or more")
+    sets = [(a.partition("=")[0], a) for a in args.set or []]
+    for name, _ in sets:
+        if not any(name in {p.name for p in c.params} for c in classes):
+            raise ScenarioError.at(["params", name], "no chosen planner has this parameter")
+    entries = [Entry(c.name, dict(parse_assignment(a, c.params) for name, a in sets
+                                  if name in {p.name for p in c.params})) for c in classes]
+    runs = list(compare(scenario, entries, range(args.first_seed, args.first_seed + args.seeds)))
+    if args.csv:
+        Path(args.csv).write_text(to_csv(runs), encoding="utf-8", newline="")
+    for row in summarize(runs):
+        _out(describe(row))
+    return 0
+
+
 def _planners(args: argparse.Namespace) -> int:
     if args.json:
         _out(json.dumps([cls.describe() for cls in PLANNERS.values()]))
@@ -112,6 +135,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print the full result as JSON")
     p.add_argument("--svg", metavar="FILE", help="write a picture of the scene, tree and path")
     p.set_defaults(func=_plan)
+    p = sub.add_parser("compare", help="run planners over many seeds: medians and a CSV of runs")
+    p.add_argument("scenario", help="scenario JSON file, or the name of a bundled example")
+    p.add_argument("--planner", action="append", help="a planner to compare (repeat; "
+                   "default rrt-connect and rrt)")
+    p.add_argument("--seeds", type=int, default=20, help="seeds per planner (default 20)")
+    p.add_argument("--first-seed", type=int, default=1)
+    p.add_argument("--set", action="append", metavar="NAME=VALUE",
+                   help="set a parameter of every chosen planner that has it")
+    p.add_argument("--csv", metavar="FILE", help="write one row per run")
+    p.set_defaults(func=_compare)
     p = sub.add_parser("planners", help="list the planners and their parameters")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=_planners)

@@ -7,6 +7,8 @@ counts, lengths and status; only the time differs.
 
 from __future__ import annotations
 
+import csv
+import io
 import math
 import threading
 from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
@@ -19,7 +21,7 @@ from pathviz.run import collect, run_setup, setup
 from pathviz.scenario import Scenario
 
 __all__ = ["Entry", "RunFigures", "Comparison", "compare", "five_numbers", "summarize",
-           "FIGURES"]
+           "FIGURES", "CSV_COLUMNS", "to_csv", "describe"]
 
 FIGURES = ("elapsed_s", "path_length", "collision_checks", "nodes", "iterations")
 """The per-run figures :func:`summarize` gives five-number summaries of."""
@@ -135,3 +137,46 @@ def summarize(runs: Sequence[RunFigures]) -> list[dict[str, Any]]:
                                     if getattr(r, fig) is not None)
         out.append(row)
     return out
+
+
+CSV_COLUMNS = ("planner", "seed", "status", "solved", "path_length", "nodes", "edges",
+               "iterations", "collision_checks", "elapsed_s", "reason")
+"""The columns of the CSV of a comparison (the comparison page writes the same)."""
+
+
+def _cell(value: Any) -> Any:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    return "" if value is None else value
+
+
+def to_csv(runs: Iterable[RunFigures]) -> str:
+    """The runs as CSV (RFC 4180, CRLF line ends), one row per run under :data:`CSV_COLUMNS`."""
+    out = io.StringIO()
+    w = csv.writer(out, lineterminator="\r\n")
+    w.writerow(CSV_COLUMNS)
+    for r in runs:
+        d = r.to_dict()
+        w.writerow([_cell(d[c]) for c in CSV_COLUMNS])
+    return out.getvalue()
+
+
+def _num(v: float) -> str:
+    return f"{v:.0f}" if abs(v) >= 100 else f"{v:.3g}"
+
+
+def _median(five: dict[str, float] | None, scale: float = 1.0) -> str:
+    if five is None:
+        return "-"
+    return f"{_num(five['median'] * scale)} [{_num(five['q1'] * scale)}-{_num(five['q3'] * scale)}]"
+
+
+def describe(row: dict[str, Any]) -> str:
+    """One line of a :func:`summarize` row: medians with the quartiles in brackets.
+
+    >>> describe(summarize([RunFigures("rrt", 1, "solved", "", 2.0, 5, 4, 9, 70, 0.01)])[0])
+    'rrt: 1/1 solved, time 10 [10-10] ms, length 2 [2-2] m, collision checks 70 [70-70]'
+    """
+    return (f"{row['planner']}: {row['solved']}/{row['runs']} solved, "
+            f"time {_median(row['elapsed_s'], 1000)} ms, length {_median(row['path_length'])} m, "
+            f"collision checks {_median(row['collision_checks'])}")

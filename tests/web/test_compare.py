@@ -3,6 +3,8 @@ and count, the server's run slots and compute gate; and the page at /compare and
 
 from __future__ import annotations
 
+import csv
+import io
 import json
 import time
 from collections.abc import Callable
@@ -203,3 +205,27 @@ def test_the_page_in_each_language(client: TestClient, path: str, lang: str,
 
 def test_the_applet_has_a_button_to_the_page(client: TestClient) -> None:
     assert 'data-command="compare"' in client.get("/").text
+
+
+def test_the_endpoint_and_pathviz_compare_give_the_same_rows(client: TestClient, tmp_path: Any,
+                                                             capsys: Any) -> None:
+    out = tmp_path / "runs.csv"
+    code = cli_main(["compare", "maze_holonomic", "--planner", "rrt", "--planner", "est",
+                     "--seeds", "3", "--first-seed", "5", "--set", "range=4", "--csv", str(out)])
+    assert code == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert [line.split(":")[0] for line in lines] == ["rrt", "est"]
+    rows = list(csv.DictReader(io.StringIO(out.read_text(encoding="utf-8"))))
+    r = client.post("/api/compare", json={
+        "scenario": example("maze_holonomic"), "seeds": [5, 6, 7],
+        "planners": [{"planner": "rrt", "params": {"range": 4}}, {"planner": "est",
+                                                                  "params": {"range": 4}}]})
+    runs = r.json()["runs"]
+    assert len(rows) == len(runs) == 6
+    for row, run in zip(rows, runs, strict=True):
+        assert (row["planner"], int(row["seed"]), row["status"], row["reason"]) == (
+            run["planner"], run["seed"], run["status"], run["reason"])
+        assert row["solved"] == ("true" if run["solved"] else "false")
+        for k in ("nodes", "edges", "iterations", "collision_checks"):
+            assert int(row[k]) == run[k], k
+        assert (float(row["path_length"]) if row["path_length"] else None) == run["path_length"]
