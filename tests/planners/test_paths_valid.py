@@ -38,6 +38,7 @@ VARIANTS: dict[str, tuple[str, dict[str, Any]]] = {
     "est": ("est", {"bidirectional": True}),
     "est-one-tree": ("est", {"bidirectional": False}),
     "rrt-star": ("rrt-star", {"improve_iterations": 50}),
+    "kpiece": ("kpiece", {}),
 }
 # (example, model): each bundled example with its own robot, and turned into other robots where
 # the result is solvable (found by these planners at both seeds).
@@ -139,7 +140,8 @@ def test_unsolvable_ends_cleanly(name: str, model: str, variant: str) -> None:
     scenario = example_as(name, model)
     assert scenario.solvable is False
     budget = ({"max_nodes": 400} if variant == "prm" else
-              {"max_iterations": 1500} if variant == "rrt-star" else {"max_iterations": 3000})
+              {"max_iterations": 1500} if variant in ("rrt-star", "kpiece") else
+              {"max_iterations": 3000})
     for seed, res in RUNS:
         events, short = run(scenario, variant, seed, {"resolution": res, **budget})
         finished = events[-1]

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathviz.planners.base import Planner
 from pathviz.planners.est import EST
+from pathviz.planners.kpiece import KPIECE
 from pathviz.planners.prm import PRM
 from pathviz.planners.rrt import RRT
 from pathviz.planners.rrt_connect import RRTConnect
@@ -11,4 +12,5 @@ from pathviz.planners.rrt_star import RRTStar
 
 __all__ = ["Planner", "PLANNERS"]
 
-PLANNERS: dict[str, type[Planner]] = {p.name: p for p in (PRM, RRT, RRTConnect, EST, RRTStar)}
+PLANNERS: dict[str, type[Planner]] = {
+    p.name: p for p in (PRM, RRT, RRTConnect, EST, RRTStar, KPIECE)}
