@@ -153,6 +153,27 @@ def test_five_seeds_give_box_plots_and_a_csv_of_the_runs(page: Applet) -> None:
     p.screenshot(path=str(SHOTS / "compare.png"), full_page=True)
 
 
+def test_stop_ends_both_kinds_of_run(page: Applet) -> None:
+    p = page.page
+    p.select_option("#speed", "50")
+    p.click("#run-side")
+    wait(page, "c.sideRunning && c.panels.every(x => x.received > 0)")
+    p.click("#stop-side")
+    wait(page, "!c.sideRunning")
+    assert {x["state"] for x in cmp(page, "panels")} == {"stopped"}
+    assert p.is_disabled("#stop-side") and p.is_enabled("#run-side")
+
+    p.fill("#seed-count", "50")
+    p.click("#run-many")
+    wait(page, "c.manyRunning")
+    p.click("#stop-many")  # takes effect after the request in flight (5 seeds)
+    wait(page, "!c.manyRunning")
+    done = len(cmp(page, "rows"))
+    assert 0 < done < 150 and done % 5 == 0
+    assert f"Stopped after {done} runs (on request)" in p.text_content("#many-status")
+    assert p.locator("#plots g.bar").count() == 3
+
+
 def _same(cell: str, value: Any) -> bool:
     """A CSV cell holds the page's value: empty for none, true/false, the number, the text."""
     if value is None:

@@ -109,7 +109,7 @@ async function boot() {
       result = renderResults($("plots"), $("summary"), out.rows, picked);
       status.textContent = out.complete
         ? t("cmp.done", "{n} runs: seeds {first} to {last}.", { n: out.rows.length, first: seeds[0], last: seeds[seeds.length - 1] })
-        : t("cmp.partial", "Stopped after {n} runs ({reason}).", { n: out.rows.length, reason: out.reason });
+        : t("cmp.partial", "Stopped after {n} runs ({reason}).", { n: out.rows.length, reason: out.reason ?? t("cmp.by_request", "on request") });
     } catch (e) {
       status.textContent = t("cmp.refused", "The server refused the comparison: {why}", { why: e.message });
     }

@@ -39,7 +39,7 @@ export class ManySeeds {
   }
 
   /** Run `choices` ({name, params}) × `seeds` on `scenario`; resolves with
-   * {rows, complete, reason}; rejects with the server's refusal (an ApiError naming the field). */
+   * {rows, complete, reason} (reason null: stopped on request); rejects with the server's refusal (an ApiError naming the field). */
   async run(scenario, choices, seeds) {
     this.rows = [];
     this.running = true;
@@ -49,7 +49,7 @@ export class ManySeeds {
     try {
       outer: for (const c of choices) {
         for (let i = 0; i < seeds.length; i += BATCH) {
-          if (this.stopping) { complete = false; reason = "stopped"; break outer; }
+          if (this.stopping) { complete = false; reason = null; break outer; }
           const res = await this.post({ scenario, planners: [{ planner: c.name, params: c.params }], seeds: seeds.slice(i, i + BATCH) });
           this.rows.push(...res.runs);
           this.onProgress?.(this.rows.length, total);
