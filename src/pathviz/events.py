@@ -183,17 +183,19 @@ class Rewired(Event):
 @dataclass(frozen=True, slots=True)
 class CostImproved(Event):
     """An anytime planner's best path so far got cheaper: its ``cost`` and ``length`` now, at
-    ``iteration`` (for a cost-against-time plot; the first solution is the first of these)."""
+    ``iteration`` and ``elapsed_s`` of computing (for a cost-against-time plot; the first
+    solution is the first of these). ``elapsed_s`` is the one field that differs between runs."""
 
     type: ClassVar[str] = "improved"
     iteration: int
     cost: float
     length: float
     nodes: int
+    elapsed_s: float = 0.0
 
     def to_dict(self) -> dict[str, Any]:
         return {"type": self.type, "iteration": self.iteration, "cost": self.cost,
-                "length": self.length, "nodes": self.nodes}
+                "length": self.length, "nodes": self.nodes, "elapsed_s": self.elapsed_s}
 
 
 @dataclass(frozen=True, slots=True)

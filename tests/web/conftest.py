@@ -20,7 +20,7 @@ from pathviz.web.settings import Settings
 
 SQUARE = [[0.3, -0.3], [0.3, 0.3], [-0.3, 0.3], [-0.3, -0.3]]
 FAST = {"max_nodes": 300, "time_limit": 5.0}
-LONG = {"max_nodes": 50_000, "time_limit": 30.0, "goal_bias": 0.0}
+LONG = {"max_nodes": 50_000, "time_limit": 30.0, "goal_bias": 0.0, "flood_fill": False}
 
 
 def example(name: str) -> dict[str, Any]:
@@ -31,7 +31,8 @@ def example(name: str) -> dict[str, Any]:
 
 
 def walled() -> dict[str, Any]:
-    """An open square whose goal is walled in: planners grow until a budget stops them."""
+    """An open square whose goal is walled in: the flood fill proves it at once; with
+    ``flood_fill`` off, planners grow until a budget stops them."""
     walls = [[[13, 13], [17, 13], [17, 13.5], [13, 13.5]],
              [[13, 16.5], [17, 16.5], [17, 17], [13, 17]],
              [[13, 13], [13.5, 13], [13.5, 17], [13, 17]],
@@ -155,6 +156,8 @@ def strip_times(events: list[dict[str, Any]]) -> list[dict[str, Any]]:
     for e in events:
         if e["type"] == "finished":
             e = {**e, "stats": {k: v for k, v in e["stats"].items() if k != "elapsed_s"}}
+        elif e["type"] == "improved":
+            e = {k: v for k, v in e.items() if k != "elapsed_s"}
         out.append(e)
     return out
 

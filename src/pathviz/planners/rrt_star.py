@@ -93,7 +93,7 @@ class RRTStar(Planner):
             if improved and best_end is not None:
                 first = self.iterations if first is None else first
                 length = sum(p.length for p in self.route(best_end))
-                yield CostImproved(self.iterations, best, length, self.nodes)
+                yield CostImproved(self.iterations, best, length, self.nodes, term.elapsed())
         return None if best_end is None else self.route(best_end)
 
     def route(self, end: tuple[int, LocalPath | None]) -> list[LocalPath]:
