@@ -6,7 +6,7 @@
 
 import { centroid, robotOutlines } from "./geometry.js";
 import { headingTip } from "./handles.js";
-import { cuspPoints, tracePath } from "./localpath.js";
+import { advance, tracePath } from "./localpath.js";
 import { COLORS } from "./palette.js";
 import { t } from "./strings.js";
 
@@ -71,13 +71,30 @@ function rejected(run, u) {
   return `<g id="rejected">${stroked(d, COLORS.collision, 1.2 * u)}</g>`;
 }
 
+/**
+ * Where the driving direction changes along the local paths `paths`, within one or where two meet
+ * (a turn on the spot has no direction: it neither makes nor breaks a cusp).
+ */
+export function pathCusps(paths) {
+  const out = [];
+  let last = 0;
+  for (const path of paths) {
+    let pose = path.start;
+    for (const seg of path.segments) {
+      if (seg.length > 0) {
+        if (last !== 0 && seg.direction !== last) out.push([pose[0], pose[1]]);
+        last = seg.direction;
+      }
+      pose = advance(pose, seg);
+    }
+  }
+  return out;
+}
+
 function solution(sol, u) {
   const fwd = new PathData(), rev = new PathData();
-  const cusps = [];
-  for (const p of sol.segments ?? []) {
-    tracePath(p, fwd, rev);
-    cusps.push(...cuspPoints(p));
-  }
+  for (const p of sol.segments ?? []) tracePath(p, fwd, rev);
+  const cusps = pathCusps(sol.segments ?? []);
   const both = `${fwd}${rev}`;
   const halo = both ? `<path d="${both}" fill="none" stroke="${COLORS.pathHalo}" stroke-width="${num(7 * u)}" stroke-linecap="round"/>` : "";
   const rings = cusps.map(([x, y]) => `<circle cx="${num(x)}" cy="${num(y)}" r="${num(5 * u)}" fill="none" stroke="#000" stroke-width="${num(1.5 * u)}"/>`);

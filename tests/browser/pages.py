@@ -9,9 +9,11 @@ from typing import Any
 from .conftest import VIEWPORT, Applet
 
 
-def module_applet(chromium: Any, live_server: str) -> Iterator[Applet]:
+def module_applet(chromium: Any, live_server: str, init_script: str = "") -> Iterator[Applet]:
     ctx = chromium.new_context(viewport=VIEWPORT, accept_downloads=True)
     ctx.set_default_timeout(15_000)
+    if init_script:
+        ctx.add_init_script(init_script)
     a = Applet(ctx.new_page(), live_server).open()
     yield a
     ctx.close()

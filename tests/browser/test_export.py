@@ -20,6 +20,7 @@ from playwright.sync_api import expect
 
 from .conftest import Applet
 from .pages import flat, module_applet
+from .test_csp import WATCH, violations
 
 pytestmark = pytest.mark.browser
 
@@ -31,7 +32,7 @@ SHOTS = Path(__file__).resolve().parents[2] / "docs" / "screenshots"
 @pytest.fixture(scope="module")
 def solved(chromium: Any, live_server: str) -> Iterator[Applet]:
     """The open_holonomic example solved by RRT-Connect with seed 1."""
-    for a in module_applet(chromium, live_server):
+    for a in module_applet(chromium, live_server, WATCH):
         a.open_example("open_holonomic")
         a.set_speed(None)
         a.command("run")
@@ -168,3 +169,30 @@ def test_video_is_webm_with_frames(solved: Applet) -> None:
     solved.page.keyboard.press("Escape")
     expect(solved.page.locator("#export-menu")).to_be_hidden()
     expect(solved.page.locator("#export-button")).to_be_focused()
+    assert violations(solved.page) == []  # downloads and the recording stay within the CSP
+
+
+def test_reverse_driving_is_dashed_and_in_the_csv(solved: Applet) -> None:
+    """A Reeds-Shepp parking run: reverse pieces dashed and cusps ringed in the SVG, direction -1
+    rows in the CSV, and the CSV's direction changes where the SVG rings its cusps."""
+    a = solved
+    a.open_example("parallel_parking_reeds_shepp")
+    a.command("run")
+    a.wait("p.mode === 'done' && p.solved", timeout=60_000)
+    name, body = export(a, "exportSvg")
+    assert name == "parallel_parking_reeds_shepp-rrt-connect-seed1.svg"
+    path = ElementTree.fromstring(body).find(f".//{SVG}g[@id='path']")
+    assert path is not None
+    dashed = [p for p in path.findall(f"{SVG}path") if p.get("stroke-dasharray")]
+    assert len(dashed) == 1 and dashed[0].get("d", "").startswith("M")
+    rings = [(float(c.get("cx", "nan")), float(c.get("cy", "nan")))
+             for c in path.findall(f"{SVG}circle")]
+    _, text = export(a, "exportCsv")
+    rows = list(csv.DictReader(io.StringIO(text.decode())))
+    assert {r["direction"] for r in rows} == {"1", "-1"}
+    moving = [r for r in rows if r["kind"] != "T"]  # a turn on the spot has no direction
+    cusps = [(float(p["x"]), float(p["y"])) for p, q in zip(moving, moving[1:], strict=False)
+             if p["direction"] != q["direction"]]
+    assert len(cusps) == len(rings) >= 1  # cusps where two local paths meet are ringed too
+    for c, r in zip(cusps, rings, strict=True):  # the last row before the change is the cusp
+        assert math.dist(c, r) < 1e-3
