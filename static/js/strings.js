@@ -77,7 +77,7 @@ const STRINGS = {
     // the comparison page (/cs/compare) and the applet's button to it
     "compare": "Porovnat plánovače…", "compare.title": "Porovnat plánovače na této scéně: vedle sebe a pro mnoho seedů",
     "cmp.title": "Porovnání plánovačů", "cmp.back": "Zpět do appletu", "cmp.loading": "Načítám scénu…",
-    "cmp.scene": "Scéna „{name}“: robot {model}, překážek: {n} ({from}).",
+    "cmp.scene": "Scéna „{name}“: model robota {model}, překážek: {n} ({from}).",
     "cmp.from.link": "z appletu", "cmp.from.session": "poslední scéna appletu", "cmp.from.example": "příklad",
     "cmp.planners": "Plánovače", "cmp.pick_note": "Vyberte 2 až 4 plánovače: stejná scéna, stejný seed.",
     "cmp.seed": "Seed", "cmp.speed": "Rychlost", "cmp.speed_max": "co nejrychleji",
