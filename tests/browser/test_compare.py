@@ -92,6 +92,7 @@ def test_planners_run_side_by_side_each_streamed_and_drawn(page: Applet) -> None
         assert x["state"] == "solved", x
         assert x["received"] > 10 and not x["stats"]["checks_estimated"], x
     assert p.locator("#split figure.panel[data-state=solved]").count() == 3
+    assert p.locator("#legend > span").count() == 6
     assert "solved" in p.get_attribute("#split figure[data-planner=est] canvas", "aria-label")
     # each canvas shows its own tree (the start tree's blue) and path (black)
     painted = p.evaluate("""() => [...document.querySelectorAll('#split canvas')].map((c) => {
@@ -194,5 +195,6 @@ def test_the_czech_page(page: Applet) -> None:
     assert p.text_content("h1") == "Porovnání plánovačů"
     assert p.text_content("#run-side") == "▶ Spustit vedle sebe"
     assert p.text_content("#back") == "Zpět do appletu"
+    assert "startovní strom" in p.text_content("#legend")
     assert cmp(page, "source") == "session"  # the applet's saved scene, without the link
     assert cmp(page, "scenario.name") == SCENE

@@ -12,7 +12,7 @@ import { ManySeeds, seedRange } from "./many.js";
 import { Picker } from "./picker.js";
 import { renderResults } from "./results.js";
 import { readSource } from "./source.js";
-import { panelState, SplitView } from "./split.js";
+import { panelState, renderLegend, SplitView } from "./split.js";
 
 const COLORS = [OKABE_ITO.blue, OKABE_ITO.vermillion, OKABE_ITO.green, OKABE_ITO.purple, OKABE_ITO.sky, OKABE_ITO.orange, OKABE_ITO.black];
 const $ = (id) => document.getElementById(id);
@@ -53,6 +53,7 @@ async function boot() {
   };
 
   // Side by side.
+  renderLegend($("legend"));
   const split = new SplitView($("split"));
   const sideButtons = () => {
     $("run-side").disabled = split.running;

@@ -2,6 +2,7 @@
 // the applet's own Runner and drawn by its own painters (StreamedRun), each on its own canvas.
 
 import { fitBounds, makeCamera, resize } from "../camera.js";
+import { COLORS } from "../palette.js";
 import { t } from "../strings.js";
 import { StreamedRun } from "../tutorial/streamed.js";
 
@@ -12,6 +13,23 @@ function el(tag, cls, text) {
   if (cls) e.className = cls;
   if (text !== undefined) e.textContent = text;
   return e;
+}
+
+const LEGEND = [
+  ["legend.tree0", "start tree", COLORS.tree[0]], ["legend.tree1", "goal tree", COLORS.tree[1]],
+  ["legend.tree2", "roadmap", COLORS.tree[2]], ["legend.rej", "rejected", COLORS.collision],
+  ["legend.path", "path", COLORS.path, "solid", 4], ["legend.dash", "reverse", COLORS.path, "dashed"],
+];
+
+/** The colour key of the panels, in the applet's palette. */
+export function renderLegend(root) {
+  root.replaceChildren(...LEGEND.map(([key, text, color, style = "solid", width = 3]) => {
+    const item = el("span");
+    const line = el("i", "line");
+    line.style.borderTop = `${width}px ${style} ${color}`;
+    item.append(line, el("span", "", t(key, text)));
+    return item;
+  }));
 }
 
 /** What a panel says about its run: state and figures (exact once the run has ended). */
