@@ -2,7 +2,8 @@
 
 Serves the app (in a second process, niced so that the planner's CPU use disturbs the browser
 less on a small machine), opens it in headless Chromium with RRT on maze_holonomic whose goal is
-walled in (so the run only ends at max_nodes), streams at full speed and records
+walled in (so the run only ends at max_nodes: the flood fill, which would prove the goal closed
+off at once, is switched off), streams at full speed and records
 requestAnimationFrame timestamps in the page, the applet's own work per frame and long tasks.
 Then pans and zooms over the finished tree. Prints the median and the longest frame of each
 phase.
@@ -108,7 +109,7 @@ def main() -> int:
                "settings": {"planner": "rrt", "seed": args.seed,
                             "params": {"range": args.range, "max_nodes": args.nodes,
                                        "max_iterations": 2_000_000, "time_limit": 120.0,
-                                       "goal_bias": 0.05}}}
+                                       "goal_bias": 0.05, "flood_fill": False}}}
     try:
         with sync_playwright() as pw:
             browser = pw.chromium.launch(executable_path=CHROMIUM, args=ARGS)

@@ -28,7 +28,7 @@ from pathviz.web.settings import Settings
 
 log = logging.getLogger("bench_pacing")
 
-LONG = {"max_nodes": 50_000, "time_limit": 30.0, "goal_bias": 0.0}
+LONG = {"max_nodes": 50_000, "time_limit": 30.0, "goal_bias": 0.0, "flood_fill": False}
 
 
 def frames(ws, seconds: float) -> list[tuple[float, int]]:  # type: ignore[no-untyped-def]

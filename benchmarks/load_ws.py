@@ -173,7 +173,8 @@ def main() -> None:
             warm = (base, args.probe_ms / 1000, time.time() + 1.0, idle)
             mp.Process(target=probe, args=warm).start()
             idle_lat = idle.get(timeout=30)
-            params = {"max_nodes": args.max_nodes, "time_limit": args.seconds, "range": 0.5}
+            params = {"max_nodes": args.max_nodes, "time_limit": args.seconds, "range": 0.5,
+                      "flood_fill": False}  # the goal is walled in: let the planner grow
             lat_q: mp.Queue = mp.Queue()
             stop_at = time.time() + args.seconds
             prober = mp.Process(target=probe, args=(base, args.probe_ms / 1000, stop_at, lat_q))

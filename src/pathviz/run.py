@@ -16,6 +16,7 @@ from pathviz.models import MODELS, build_model
 from pathviz.params import resolve
 from pathviz.planners import PLANNERS, Planner
 from pathviz.problem import Problem, Termination
+from pathviz.reachability import reachability
 from pathviz.scenario import Scenario, ScenarioError, parse_scenario
 from pathviz.space import PlanningSpace
 
@@ -99,6 +100,10 @@ def run_setup(s: Setup) -> Iterator[Event]:
     """The run's events; its time budget counts only the time spent computing them (see
     :class:`Termination`), not the time each event waits to be taken."""
     s.term.begin()
+    closed = _closed_off(s)
+    if closed:
+        yield Finished(Status.NO_PATH, Stats(elapsed_s=s.term.elapsed()), closed)
+        return
     solution: SolutionFound | None = None
     raw = yield from _computing(s.planner.solve(s.space, s.problem, s.term), s.term)
     if raw is not None:
@@ -114,7 +119,8 @@ def run_setup(s: Setup) -> Iterator[Event]:
     elif s.term.cancel.is_set():
         yield Finished(Status.STOPPED, stats, p.stop or "stopped by request")
     else:
-        yield Finished(Status.NO_PATH, stats, f"no path found: {p.stop or 'search exhausted'}")
+        yield Finished(Status.NO_PATH, stats, f"no path found: {p.stop or 'search exhausted'}; "
+                       + NOT_A_PROOF)
 
 
 def _computing(gen: Generator[T, None, R], term: Termination) -> Generator[T, None, R]:
@@ -134,6 +140,21 @@ def _computing(gen: Generator[T, None, R], term: Termination) -> Generator[T, No
                 term.resume()
     finally:
         gen.close()
+
+
+NOT_A_PROOF = ("a sampling planner that finds no path has not shown that none exists (a longer "
+               "run or another seed may find one)")
+
+
+def _closed_off(s: Setup) -> str:
+    """Why no path can exist (the flood fill of :mod:`pathviz.reachability`), or ""."""
+    if not s.planner.p["flood_fill"]:
+        return ""
+    sc = s.scenario
+    r = reachability(sc.bounds, [np.asarray(o, dtype=np.float64) for o in sc.obstacles],
+                     np.asarray(sc.robot.footprint, dtype=np.float64), s.problem.start,
+                     s.problem.goal)
+    return r.explain()
 
 
 _WARM_SCENE: dict[str, Any] = {

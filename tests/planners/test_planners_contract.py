@@ -74,7 +74,8 @@ UNSOLVABLE = dict(obstacles=[box(6, 6, 10, 6.5), box(6, 6, 6.5, 10)], goal=(8.5,
 
 @pytest.mark.parametrize("planner", PLANNER_NAMES)
 def test_no_path_ends_cleanly_on_the_budget(planner):
-    r = collect(plan(scene(**UNSOLVABLE), planner, {"max_nodes": 300}, seed=0))
+    r = collect(plan(scene(**UNSOLVABLE), planner, {"max_nodes": 300, "flood_fill": False},
+                    seed=0))
     assert r.finished.status is Status.NO_PATH
     assert "node budget" in r.finished.reason
     assert r.solution is None
@@ -85,7 +86,8 @@ def test_stop_request_ends_a_run_promptly(planner):
     """A stop set between two events ends the run within a few more: the planner asks after
     every motion it tries."""
     term = Termination()
-    events = plan(scene(**UNSOLVABLE), planner, {"time_limit": 60}, seed=0, term=term)
+    events = plan(scene(**UNSOLVABLE), planner, {"time_limit": 60, "flood_fill": False}, seed=0,
+                  term=term)
     before = [next(events) for _ in range(200)]
     term.cancel.set()
     after = list(events)
@@ -95,7 +97,7 @@ def test_stop_request_ends_a_run_promptly(planner):
 
 
 def test_time_budget():
-    r = collect(plan(scene(**UNSOLVABLE), "rrt", {"time_limit": 0.2}, seed=0))
+    r = collect(plan(scene(**UNSOLVABLE), "rrt", {"time_limit": 0.2, "flood_fill": False}, seed=0))
     assert r.finished.status is Status.NO_PATH and "time limit of 0.2 s" in r.finished.reason
     assert 0.2 <= r.finished.stats.elapsed_s < 30  # the budget is used, then the run ends
 

@@ -79,7 +79,8 @@ def test_plan_budget_defaults_are_lowered_to_the_server_cap(make_app, walled_sce
     from fastapi.testclient import TestClient
 
     with TestClient(make_app(max_run_nodes=200)) as c:
-        body = c.post("/api/plan", json={"scenario": walled_scene, "planner": "rrt"}).json()
+        body = c.post("/api/plan", json={"scenario": walled_scene, "planner": "rrt",
+                                          "params": {"flood_fill": False}}).json()
         assert body["status"] == "no_path" and "node budget of 200" in body["reason"]
         assert body["stats"]["nodes"] == 200
         r = c.post("/api/plan", json={"scenario": walled_scene, "params": {"max_nodes": 201}})
@@ -175,7 +176,7 @@ def test_plan_time_limit_bounds_the_request(make_app, walled_scene):
 
     with TestClient(make_app(request_timeout_s=0.3)) as c:
         r = c.post("/api/plan", json={"scenario": walled_scene, "planner": "rrt",
-                                      "params": {"max_nodes": 50_000}})
+                                      "params": {"max_nodes": 50_000, "flood_fill": False}})
         body = r.json()
         assert body["status"] == "no_path" and "time limit of 0.3 s" in body["reason"]
         assert body["stats"]["elapsed_s"] >= 0.3  # stopped by the lowered limit, not before

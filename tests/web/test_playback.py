@@ -28,7 +28,7 @@ from pathviz.web.playback import StreamRun
 pytestmark = pytest.mark.timeout(60)
 
 FAST = {"max_nodes": 300, "time_limit": 30.0}
-LONG = {"max_nodes": 50_000, "time_limit": 30.0, "goal_bias": 0.0}
+LONG = {"max_nodes": 50_000, "time_limit": 30.0, "goal_bias": 0.0, "flood_fill": False}
 
 
 @pytest.fixture

@@ -11,7 +11,7 @@ from fastapi.testclient import TestClient
 pytestmark = pytest.mark.timeout(60)
 
 FAST = {"max_nodes": 300, "time_limit": 5.0}
-LONG = {"max_nodes": 50_000, "time_limit": 30.0, "goal_bias": 0.0}
+LONG = {"max_nodes": 50_000, "time_limit": 30.0, "goal_bias": 0.0, "flood_fill": False}
 
 
 def run_threads() -> list[threading.Thread]:

@@ -13,7 +13,7 @@ from pathviz.planners.base import RANGE
 pytestmark = pytest.mark.timeout(60)
 
 FAST = {"max_nodes": 300, "time_limit": 5.0}
-LONG = {"max_nodes": 50_000, "time_limit": 30.0, "goal_bias": 0.0}
+LONG = {"max_nodes": 50_000, "time_limit": 30.0, "goal_bias": 0.0, "flood_fill": False}
 
 
 def run_threads() -> list[threading.Thread]:
@@ -63,11 +63,12 @@ def test_frames_hold_at_most_the_configured_events(make_app, walled_scene, talk,
         with c.websocket_connect("/ws/plan") as ws:
             t = talk(ws)
             t.send(type="plan", scenario=walled_scene, planner="rrt",
-                   params={"max_nodes": 400, "goal_bias": 0.0})
+                   params={"max_nodes": 400, "goal_bias": 0.0, "flood_fill": False})
             got = t.run_to_end()
     frames = [m["events"] for m in got if m["type"] == "events"]
     assert max(map(len, frames)) <= 40 and min(map(len, frames)) >= 1
-    core = helpers.reference(walled_scene, "rrt", {"max_nodes": 400, "goal_bias": 0.0}, 0)
+    core = helpers.reference(walled_scene, "rrt",
+                             {"max_nodes": 400, "goal_bias": 0.0, "flood_fill": False}, 0)
     assert len(core) > 400  # many frames: nothing lost, added or reordered between them
     assert helpers.strip_times([e for f in frames for e in f]) == helpers.strip_times(core)
 

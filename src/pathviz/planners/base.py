@@ -28,6 +28,9 @@ COMMON_PARAMS: tuple[Param, ...] = (
     Param("resolution", float, 0.1, 0.005, 5.0,
           "Collision-check step: no point of the robot moves farther between checked poses", "m"),
     Param("shortcut", bool, True, None, None, "Shorten the found path with the local planner"),
+    Param("flood_fill", bool, True, None, None,
+          "First flood-fill the free space of the robot's inscribed disc: a start or goal walled "
+          "off ends the run at once (no path exists)"),
 )
 RANGE = Param("range", float, 8.0, 0.05, 1000.0,
               "Longest motion added to a tree in one step (a cost: metres for cars)", "m")
