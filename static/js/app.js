@@ -85,7 +85,7 @@ export class App {
   /** Show `scenario` now (during a drag); `extra` patches other fields at the same time. */
   change(scenario, extra = {}) {
     if (!this.canEdit()) return;
-    this.leaveRun();
+    if (!this.onSceneEdit?.(scenario)) this.leaveRun(); // true: a PRM re-query keeps the run
     this.store.set({ scenario, refusal: null, ...extra });
     this.scheduleValidate();
     this.scheduleSave();

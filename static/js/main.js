@@ -18,6 +18,7 @@ import { PlannerForm, paramsFor, withCaps } from "./planner_form.js";
 import { SPEEDS } from "./playback.js";
 import { modelInfo, RobotForm } from "./robot_form.js";
 import { RunCheck } from "./runcheck.js";
+import { Requery } from "./requery.js";
 import { Runner } from "./runner.js";
 import { defaultScenario, normalizeScenario, scenarioProblems, setBounds, setPose, setRobot } from "./scene.js";
 import { loadSession } from "./storage.js";
@@ -50,6 +51,9 @@ async function boot() {
   const planners = withCaps(offered, limits?.params);
   const modelList = (Array.isArray(models) ? models : models.models ?? []).map(modelInfo);
   const runner = new Runner(app, planners);
+  const requery = new Requery(app);
+  runner.requery = requery;
+  app.onSceneEdit = (scenario) => requery.edit(scenario);
   const library = new Library(app, planners);
   const layer = new EdgeLayer();
   const panels = new Panels(root);
@@ -202,6 +206,7 @@ async function boot() {
     const dt = now - last;
     last = now;
     runner.tick(now, dt);
+    requery.tick(now);
     tools.sync();
     const st = app.state;
     st.now = now;
@@ -263,6 +268,8 @@ async function boot() {
     get statusText() { return document.getElementById("status").textContent; },
     get message() { return app.state.message ? { ...app.state.message } : null; },
     get replaying() { return runner.playback.replaying; },
+    /** The PRM re-query: {kept, roadmap (the server's roadmap message), busy, saved (figures)}. */
+    get requery() { return requery.snapshot(); },
     get driving() { return Boolean(runner.drive && runner.drive.playing); },
     get layerComplete() { return layer.completeFor(app.state.run, app.camera); },
     get layerEdges() { return layer.front.drawn; },

@@ -22,6 +22,7 @@ export function paintRun(ctx, cam, state) {
   }
   if (run.connected) strokePath(ctx, cam, run.connected.path, COLORS.start, 4);
   if (state.overlays.checks && run.lastPath) paintChecks(ctx, cam, state);
+  for (const ev of run.links ?? []) strokePath(ctx, cam, ev.path, COLORS.tree[ev.tree], 2.5);
   if (run.solution) paintSolution(ctx, cam, run.solution);
 }
 

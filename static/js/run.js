@@ -20,9 +20,14 @@ function edgeItem(tree, path) {
 }
 
 export class Run {
-  /** `meta`: {run, planner, seed, params, scenario, resolution, rho}. */
-  constructor(meta) {
+  /**
+   * `meta`: {run, planner, seed, params, scenario, resolution, rho}. A PRM query's run has a
+   * `base`, the roadmap it reuses ({items, poses}, see requery.js): its drawing starts from it, and
+   * its start and goal connections (tree 0 and 1 edges) are kept apart in `links`.
+   */
+  constructor(meta, base = null) {
     this.meta = meta;
+    this.base = base;
     this.events = [];
     this.times = [];
     this.t0 = performance.now();
@@ -48,8 +53,9 @@ export class Run {
   reset() {
     this.cursor = 0;
     this.revision++;
-    this.poses = [new Map(), new Map(), new Map()];
-    this.items = [];
+    this.poses = [new Map(), new Map(), new Map(this.base?.poses ?? [])];
+    this.items = this.base ? this.base.items.slice() : [];
+    this.links = [];
     this.counts = { iterations: 0, nodes: 0, edges: 0, samples: 0, rejected: 0, checks: 0, expand: 0 };
     this.recentSamples = [];
     this.flashes = [];
@@ -110,7 +116,8 @@ export class Run {
       case "edge":
         c.edges++;
         c.checks += this.checksOf(ev.path);
-        this.items.push(edgeItem(ev.tree, ev.path));
+        if (this.base && ev.tree !== 2) this.links.push(ev);
+        else this.items.push(edgeItem(ev.tree, ev.path));
         this.lastPath = ev.path;
         break;
       case "rejected":

@@ -209,6 +209,9 @@ export class Runner {
         if (msg.state === "paused" && this.state.mode === "planning") this.store.send("pause");
         if (msg.state === "running" && this.state.mode === "paused") this.store.send("resume");
         break;
+      case "roadmap": // a PRM run's roadmap, kept by the server for re-queries (requery.js)
+        run.roadmap = msg;
+        break;
       case "result":
         run.result = msg;
         clearTimeout(this.stopTimer);
@@ -245,7 +248,9 @@ export class Runner {
   finish() {
     const run = this.run;
     this.store.send("finish");
-    this.stream.close();
+    // A PRM run's socket stays with the re-query (the server keeps its roadmap for it).
+    if (this.requery?.adopt(this.stream, run)) this.stream = new PlanStream();
+    else this.stream.close();
     run.following = false;
     const r = run.result;
     const english = { solved: "path found", no_path: "no path", stopped: "stopped" }[r.status];

@@ -74,6 +74,11 @@ export class PlanStream {
   step(count = 1) { return this.send({ type: "step", count }); }
   speed(eventsPerSecond) { return this.send({ type: "speed", events_per_second: eventsPerSecond }); }
   cancel() { return this.send({ type: "cancel" }); }
+  /** A query on the roadmap the server keeps for this socket: {start, goal, speed}. */
+  query(request) {
+    this.run = null; // the query is a run of its own: its refusal carries no run number
+    return this.send({ type: "query", ...request });
+  }
 
   /** Everything received since the last call, in order. */
   drain() {

@@ -63,6 +63,10 @@ const STRINGS = {
     "msg.started": "{planner} spuštěn (seed {seed})", "msg.solved": "cesta nalezena", "msg.no_path": "cesta nenalezena",
     "msg.stopped": "zastaveno", "msg.example_opened": "příklad {name} otevřen", "msg.stopping": "zastavuji…",
     "msg.no_drive": "zatím není cesta, po které jet", "msg.copied": "odkaz zkopírován",
+    // PRM re-query (requery.js)
+    "requery.saved": "Nový dotaz na zachované cestovní mapě ({nodes} uzlů): {checks} kontrol kolizí za {time}; její stavba stála {build_checks} kontrol za {build_time}: ušetřeno {saved} % kontrol.",
+    "requery.refused": "dotaz odmítnut: {why}", "requery.closed": "spojení se ukončilo",
+    "requery.lost": "cestovní mapa už není zachována ({why}): úpravy běh zahodí",
     // form fields, reasons a run cannot start, the example shown
     "field.number": "zadejte číslo", "field.whole": "musí být celé číslo", "field.min": "musí být alespoň {min}",
     "field.max": "smí být nejvýše {max}", "field.more": "musí být větší než {min}",

@@ -6,6 +6,8 @@ import { COLORS } from "./palette.js";
 import { paintRun } from "./paint_run.js";
 import { paintScene, paintRobots, paintOverlays } from "./paint_scene.js";
 
+const REUSED_ALPHA = 0.35;
+
 export function draw(ctx, state, camera, layer) {
   const d = camera.dpr;
   ctx.setTransform(1, 0, 0, 1, 0, 0);
@@ -18,7 +20,9 @@ export function draw(ctx, state, camera, layer) {
   paintScene(ctx, camera, state);
   if (state.run) {
     ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.globalAlpha = state.run.base ? REUSED_ALPHA : 1; // a PRM query's reused roadmap: dimmed
     layer.paint(ctx, camera);
+    ctx.globalAlpha = 1;
     ctx.setTransform(d, 0, 0, d, 0, 0);
     paintRun(ctx, camera, state);
   }

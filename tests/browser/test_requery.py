@@ -1,0 +1,63 @@
+"""PRM re-query in the applet: after a PRM run, moving the goal or start searches its roadmap."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+pytestmark = pytest.mark.timeout(180)
+
+SHOTS = Path(__file__).resolve().parents[2] / "docs" / "screenshots"
+
+
+def link_edges(applet) -> int:  # type: ignore[no-untyped-def]
+    return applet.page.evaluate(
+        "() => window.pathviz.events.filter((e) => e.type === 'edge' && e.tree !== 2).length")
+
+
+def test_moving_the_goal_after_prm_requeries_the_kept_roadmap(applet):
+    applet.open_example("maze_holonomic")
+    applet.choose_planner("prm")
+    applet.set_speed(None)
+    applet.command("run")
+    applet.wait("p.mode === 'done' && p.requery.kept", timeout=60_000)
+    roadmap = applet.get("requery.roadmap")
+    built = applet.get("result.stats")
+    assert roadmap["nodes"] > 20
+    assert roadmap["built"]["collision_checks"] == built["collision_checks"]
+    applet.wait("p.layerComplete")
+    drawn = applet.get("layerEdges")
+
+    goal = applet.get("scenario.goal")
+    applet.drag_world((goal[0], goal[1]), (36.0, 20.0))
+    applet.wait("p.requery.saved !== null && !p.requery.busy && p.scenario.goal[1] > 19.9",
+                timeout=30_000)
+    assert applet.get("mode") == "done"  # the run was not discarded
+    assert applet.get("solved")
+    end = applet.page.evaluate("() => window.pathviz.events.find((e) => e.type === 'solution')"
+                               ".poses.at(-1)")
+    assert abs(end[0] - 36.0) < 0.05 and abs(end[1] - 20.0) < 0.05
+    assert link_edges(applet) > 0  # the new goal's (and start's) connections, drawn on top
+    applet.wait("p.layerComplete")
+    assert applet.get("layerEdges") >= drawn  # the whole roadmap is still drawn
+    saved = applet.get("requery.saved")
+    assert saved["status"] == "solved"
+    assert 0 < saved["checks"] < saved["buildChecks"] == built["collision_checks"]
+    for text in (applet.get("message.text"), applet.get("statusText")):
+        assert text.startswith("Re-query on the kept roadmap") and "% of the checks saved" in text
+        assert f"{saved['buildChecks']:,} checks" in text
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    applet.page.screenshot(path=str(SHOTS / "prm-requery.png"))
+
+    start = applet.get("scenario.start")
+    applet.drag_world((start[0], start[1]), (3.0, 20.0))
+    applet.wait("p.requery.saved !== null && !p.requery.busy && p.scenario.start[1] > 19 && "
+                "p.events.some((e) => e.type === 'finished')", timeout=30_000)
+    assert applet.get("mode") == "done" and applet.get("requery.kept")
+
+    # an obstacle edit still discards the run, and with it the roadmap
+    applet.page.keyboard.press("Control+z")  # undo the start move: a re-query again
+    applet.wait("p.requery.saved !== null && !p.requery.busy && p.scenario.start[1] < 19")
+    applet.drag_world((9.0, 14.0), (9.4, 14.0))  # the maze's first wall, moved a little
+    applet.wait("p.mode === 'idle' && !p.requery.kept && p.received === 0")
