@@ -24,6 +24,10 @@ SHOTS = Path(__file__).resolve().parents[2] / "docs" / "screenshots"
 SCENE = "maze_holonomic"
 SEED = 3
 PICKED = ["rrt", "rrt-connect", "est"]
+WATCH = """window.__violations = [];
+document.addEventListener("securitypolicyviolation", (e) => window.__violations.push(
+  `${e.effectiveDirective} blocked ${e.blockedURI || "inline"} at ${e.sourceFile}:${e.lineNumber}`));
+"""
 
 
 def cmp(a: Applet, expr: str) -> Any:
@@ -47,6 +51,7 @@ def page(chromium: Any, live_server: str) -> Iterator[Applet]:
         a.open_example(SCENE)
         a.set_param("seed", SEED)
         a.wait(f"p.settings.seed === {SEED}")
+        a.page.context.add_init_script(WATCH)  # Content-Security-Policy refusals, from here on
         a.command("compare")
         a.page.wait_for_selector("#compare[data-ready=true]")
         yield a
@@ -150,6 +155,8 @@ def test_five_seeds_give_box_plots_and_a_csv_of_the_runs(page: Applet) -> None:
         medians = [float(v) for v in p.eval_on_selector_all(
             f"#plots g.box[data-planner='{name}']", "els => els.map(e => e.dataset.median)")]
         assert checks is not None and medians[2] == pytest.approx(checks["median"])
+    # the runs, plots and download broke no rule of the Content-Security-Policy
+    assert p.evaluate("() => window.__violations") == []
     SHOTS.mkdir(parents=True, exist_ok=True)
     p.screenshot(path=str(SHOTS / "compare.png"), full_page=True)
 
