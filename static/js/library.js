@@ -1,7 +1,7 @@
 // Scenes from elsewhere and to elsewhere: bundled examples, saving to the server for a share link
 // (and opening one), and the scenario JSON file to download and upload.
 
-import { api } from "./api.js";
+import { api, locText } from "./api.js";
 import { paramsFor } from "./planner_form.js";
 import { clone, normalizeScenario, scenarioProblems } from "./scene.js";
 import { download, readJsonFile, safeFilename, scenarioFile } from "./storage.js";
@@ -127,11 +127,26 @@ export class Library {
     download(safeFilename(st.scenario.name), scenarioFile(st.scenario, st.settings));
   }
 
+  /**
+   * What the server finds in a file the applet cannot open, besides the applet's own `problems`
+   * ("field: why" each): all of a file's problems are told at once, not one per fix.
+   */
+  async serverProblems(data, problems) {
+    const known = new Set(problems.map((p) => p.split(/[:.]/)[0]));
+    let errors;
+    try {
+      errors = (await api.validate(data)).errors ?? [];
+    } catch (e) {
+      errors = e.errors ?? [];
+    }
+    return errors.map((e) => `${locText(e.loc)}: ${e.msg}`).filter((text) => !known.has(text.split(/[:.]/)[0]));
+  }
+
   async upload(file) {
     try {
       const data = await readJsonFile(file);
       const problems = scenarioProblems(data);
-      if (problems.length) throw new Error(problems.join("; "));
+      if (problems.length) throw new Error([...problems, ...await this.serverProblems(data, problems)].join("; "));
       const { pathviz, ...scenario } = data;
       this.app.loadScenario(normalizeScenario(scenario));
       this.applySettings(pathviz);

@@ -59,6 +59,9 @@ export class RunCheck {
     if (m === "idle" && reasons.length) text = `${t("status.blocked", "Run is off: fix this first")}: ${reasons.join("; ")}`;
     else if (m === "idle" && state.refusal) text = t("status.refused", `the server refused the run: ${state.refusal}`, { why: state.refusal });
     if (text !== null && status.textContent !== text) status.textContent = text;
+    // The status line may be cut short at its width: its title holds the whole of it.
+    if (text !== null) status.title = text;
+    else if (status.title) status.removeAttribute("title");
     this.root.dataset.runBlocked = String(reasons.length > 0);
   }
 }

@@ -53,9 +53,14 @@ def fill(a: Applet, form: str, name: str, value: str) -> None:
     box.press("Tab")
 
 
-def upload(a: Applet, scene: dict[str, Any], name: str = "scene.json") -> None:
+def put_file(a: Applet, scene: dict[str, Any], name: str) -> None:
+    """Choose a file for Upload… as a person would in the file dialog."""
     a.page.set_input_files("#upload", files=[{"name": name, "mimeType": "application/json",
                                                "buffer": json.dumps(scene).encode()}])
+
+
+def upload(a: Applet, scene: dict[str, Any], name: str = "scene.json") -> None:
+    put_file(a, scene, name)
     a.wait(f"p.message && p.message.text === '{name} opened' && p.validation !== null")
 
 
@@ -79,6 +84,7 @@ def test_bad_planner_fields_stop_run_and_are_named_all_at_once(applet):
     for label in ("Range", "Goal bias", "Time limit", "Max nodes"):
         expect(status).to_contain_text(label)
     expect(status).not_to_contain_text("then Run")
+    assert status.get_attribute("title") == status.text_content()  # whole, if the line is cut
     # The key is refused too, with every reason; nothing ran and nothing snapped back.
     applet.page.locator("#scene").focus()
     applet.page.keyboard.press("r")
@@ -166,6 +172,18 @@ def test_an_uploaded_scene_reports_all_its_problems_and_cannot_run(applet):
     applet.page.keyboard.press(".")  # Step would start a run: refused as well
     assert applet.get("mode") == "idle"
     applet.screenshot("forms-upload-two-problems")
+
+
+def test_a_file_the_applet_cannot_open_is_refused_with_all_its_problems(applet):
+    scene = {"bounds": [0, 0, 30, 20], "obstacles": [BOW_TIE],
+             "robot": {"model": "holonomic", "footprint": DISC}, "start": [3, 3, 0], "goal": [27]}
+    before = applet.get("scenario")
+    put_file(applet, scene, "bad.json")
+    applet.wait("p.message && p.message.text.startsWith('could not open bad.json')")
+    text = applet.get("message.text")
+    assert "goal: expected a pose" in text and "obstacles.0: polygon is self-intersecting" in text
+    assert text.count("goal") == 1  # the applet's word on the goal, not the server's as well
+    assert applet.get("scenario") == before
 
 
 @pytest.mark.parametrize("case", ["start in collision", "trailer"])
