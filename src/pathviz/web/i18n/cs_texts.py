@@ -49,6 +49,10 @@ TEXTS: dict[str, str] = {
     "through it: the path keeps getting shorter (asymptotically optimal).":
         "RRT, které každému novému uzlu dá za rodiče nejlevnějšího souseda a sousedy přepojí přes "
         "něj: cesta se stále zkracuje (asymptoticky optimální).",
+    "PRM whose nodes join their k(n) ~ log n nearest, growing after the first path: the path "
+    "keeps getting shorter (asymptotically optimal).":
+        "PRM, jehož uzly se spojují se svými k(n) ~ log n nejbližšími a mapa roste i po první "
+        "cestě: cesta se stále zkracuje (asymptoticky optimální).",
     "Grows a tree from grid cells over the robot's position, preferring frontier cells that are "
     "little explored: good in narrow, twisting corridors.":
         "Pěstuje strom nad mřížkou buněk v poloze robota a dává přednost málo prozkoumaným buňkám "
@@ -89,6 +93,10 @@ TEXTS: dict[str, str] = {
         "podíl celku",
     "Neighbours considered: this times e(1 + 1/d) log n (1 is the theory's bound)":
         "Kolik sousedů se zvažuje: tolikrát e(1 + 1/d) log n (1 je mez z teorie)",
+    "Neighbours joined: this times e(1 + 1/d) log n (1 is the theory's bound)":
+        "Kolik sousedů se spojí: tolikrát e(1 + 1/d) log n (1 je mez z teorie)",
+    "After the first path, add this many more samples to improve it (0: stop at the first path)":
+        "Po první cestě přidat ještě tolik vzorků, aby se zlepšila (0: skončit u první cesty)",
     "After the first path, keep improving it for this many iterations (0: stop at the first path)":
         "Po nalezení první cesty ji zlepšovat ještě tolik iterací (0: skončit u první cesty)",
     "First flood-fill the free space of the robot's inscribed disc: a start or goal walled off "
