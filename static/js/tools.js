@@ -139,8 +139,13 @@ export class Tools {
       }
     }
     const live = st.mode === "planning" || st.mode === "paused";
-    for (const el of this.duplicateButtons) el.disabled = live || st.selection === null;
-    for (const el of this.clearRunButtons) el.disabled = !st.run;
-    if (this.sidesInput) this.sidesInput.disabled = live;
+    for (const el of this.duplicateButtons) setDisabled(el, live || st.selection === null);
+    for (const el of this.clearRunButtons) setDisabled(el, !st.run);
+    if (this.sidesInput) setDisabled(this.sidesInput, live);
   }
+}
+
+/** Change `disabled` only when it differs (every frame calls this: no needless style work). */
+function setDisabled(el, on) {
+  if (el.disabled !== on) el.disabled = on;
 }
