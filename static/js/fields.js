@@ -3,7 +3,7 @@
 // entry stays in the field (red, with the reason) until it is corrected or the value it stands for
 // changes elsewhere; `error` says what is wrong, so a form can refuse to run while one is.
 
-import { t } from "./strings.js";
+import { lang, t } from "./strings.js";
 
 let uid = 0;
 
@@ -57,7 +57,7 @@ export function numberField(spec, value, onChange, onCheck = () => {}) {
   const hint = document.createElement("small");
   hint.className = "hint";
   const range = lo !== null || hi !== null
-    ? `${lo !== null ? round(lo * scale) : "−∞"} … ${hi !== null ? round(hi * scale) : "∞"}` : "";
+    ? `${lo !== null ? words(lo * scale) : "−∞"} … ${hi !== null ? words(hi * scale) : "∞"}` : "";
   hint.textContent = range;
   wrap.appendChild(hint);
 
@@ -69,7 +69,7 @@ export function numberField(spec, value, onChange, onCheck = () => {}) {
   function ownError() {
     const raw = input.value.trim();
     const v = Number(raw);
-    const at = (k) => round(k * scale);
+    const at = (k) => words(k * scale);
     if (raw === "" || !Number.isFinite(v)) return t("field.number", "enter a number");
     if (spec.type === "int" && !Number.isInteger(v)) return t("field.whole", "must be a whole number");
     if (lo !== null && v < lo * scale - 1e-9) return t("field.min", `must be at least ${at(lo)}`, { min: at(lo) });
@@ -136,6 +136,12 @@ export function selectField(name, labelText, options, value, onChange) {
   select.addEventListener("change", () => onChange(select.value));
   wrap.append(label, select);
   return { el: wrap, input: select, set: (v) => { select.value = v; } };
+}
+
+/** A number as the page's language writes it in text (Czech: the decimal comma). */
+export function words(v) {
+  const text = String(round(v));
+  return lang() === "cs" ? text.replace(".", ",") : text;
 }
 
 function round(v) {

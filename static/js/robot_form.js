@@ -3,7 +3,7 @@
 // maximum is not above their minimum are refused in the field; `problems()` lists refused entries.
 
 import { boxFootprint, describeFootprint, discFootprint } from "./geometry.js";
-import { fieldProblems, numberField, selectField } from "./fields.js";
+import { fieldProblems, numberField, selectField, words } from "./fields.js";
 import { t as tr } from "./strings.js";
 
 const DEG = 180 / Math.PI;
@@ -219,8 +219,8 @@ export class RobotForm {
       const [lo, hi] = [b[axis], b[axis + 2]];
       if (lo === null || hi === null || hi > lo) continue;
       ok = false;
-      if (k === axis) this.fields[BOUNDS[k]].problem(tr("field.below", `must be < ${BOUNDS[axis + 2]} (${hi})`, { other: BOUNDS[axis + 2], value: hi }));
-      else this.fields[BOUNDS[axis + 2]].problem(tr("field.above", `must be > ${BOUNDS[axis]} (${lo})`, { other: BOUNDS[axis], value: lo }));
+      if (k === axis) this.fields[BOUNDS[k]].problem(tr("field.below", `must be < ${BOUNDS[axis + 2]} (${hi})`, { other: BOUNDS[axis + 2], value: words(hi) }));
+      else this.fields[BOUNDS[axis + 2]].problem(tr("field.above", `must be > ${BOUNDS[axis]} (${lo})`, { other: BOUNDS[axis], value: words(lo) }));
     }
     if (ok) this.h.bounds(b);
   }

@@ -289,3 +289,21 @@ def test_tool_keys_do_nothing_during_a_run(applet):
     applet.page.keyboard.press("p")  # after the run, the key picks the tool again
     assert applet.get("tool") == "polygon"
     applet.page.keyboard.press("v")
+
+
+def test_refusals_in_czech(applet):
+    applet.open("/cs/")
+    try:
+        fill(applet, "planner", "range", "-5")
+        expect(field(applet, "planner", "range").locator(".hint")).to_have_text(
+            "musí být alespoň 0,05")
+        expect(run_button(applet)).to_be_disabled()
+        expect(applet.page.locator("#status")).to_contain_text("Spustit nelze, nejdřív opravte")
+        applet.page.locator("#scene").focus()
+        applet.page.keyboard.press("r")
+        assert applet.get("message.text").startswith("nespuštěno:")
+        applet.page.select_option("#robot-form select[name=model]", "diff_drive")
+        expect(applet.page.locator("#example")).to_have_value("")
+        expect(applet.page.locator("#example-summary")).to_contain_text("Vlastní scéna")
+    finally:
+        applet.open("/")
