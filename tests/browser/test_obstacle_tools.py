@@ -4,6 +4,7 @@ duplicate, clear run, and undo/redo over all of them. One page for the module.""
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -157,3 +158,20 @@ def test_clear_run_keeps_the_scene(page_applet: Applet) -> None:
     a.page.keyboard.press("Control+z")
     a.wait("p.received === 0 && p.obstacleCount === 6 && p.scenario.name !== 'open_holonomic'")
     assert a.get("mode") == "idle"
+
+
+def test_the_tools_speak_czech(page_applet: Applet) -> None:
+    a = page_applet
+    a.open("/cs/")
+    page = a.page
+    expect(page.locator("[data-tool=rect]")).to_have_text("▭ Obdélník")
+    expect(page.locator("[data-tool=ngon]")).to_have_attribute("title", re.compile("mnohoúhelník"))
+    expect(page.locator("[data-command=duplicate]")).to_have_text("Duplikovat")
+    expect(page.locator("[data-command=clearRun]")).to_have_text("Smazat běh")
+    expect(snap_button(a)).to_have_text(re.compile(r"^Mřížka \d+(\.\d+)? m$"))
+    expect(page.locator("#export-button")).to_have_text("Exportovat ▾")
+    expect(page.locator("[data-command=exportCsv]")).to_have_text("Cesta (body trasy v CSV)")
+    page.locator("#scene").focus()
+    page.keyboard.press("Control+d")  # nothing selected: the reason, in Czech
+    reason = "nejdřív vyberte překážku, kterou chcete duplikovat"
+    expect(page.locator("#toast")).to_have_text(reason)
