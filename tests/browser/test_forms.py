@@ -168,6 +168,7 @@ def test_an_uploaded_scene_reports_all_its_problems_and_cannot_run(applet):
     expect(status).not_to_contain_text("then Run")
     title = run_button(applet).get_attribute("title")
     assert "outside the bounds" in title
+    expect(applet.page.locator("#example")).to_have_value("")  # an upload is no example
     applet.page.locator("#scene").focus()
     applet.page.keyboard.press(".")  # Step would start a run: refused as well
     assert applet.get("mode") == "idle"
