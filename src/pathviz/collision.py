@@ -27,7 +27,6 @@ the environment variable ``PATHVIZ_COMPILED=0``) keeps the numpy and shapely pat
 
 from __future__ import annotations
 
-import math
 import os
 from dataclasses import dataclass
 from typing import Any
@@ -36,9 +35,10 @@ import numpy as np
 import shapely
 from numpy.typing import NDArray
 
-from pathviz.geometry.clearance import clearance_grids
+from pathviz.collision_setup import build, flat_obstacles
 from pathviz.geometry.discs import Cover
 from pathviz.geometry.se2 import transform_points
+from pathviz.setup_cache import SETUP_CACHE, SetupCache, setup_key
 
 __all__ = ["CollisionChecker", "Collision", "BOUNDS"]
 
@@ -93,78 +93,42 @@ class CollisionChecker:
     rho : radius of a circle about the pose's reference point containing every outline, metres.
     cover : body-frame discs covering the outline and one inside it (default: the circle of
         radius ``rho`` about the reference point, and no inner disc).
+    cache : where the built set-up (:mod:`pathviz.collision_setup`) is looked up and kept
+        (default :data:`pathviz.setup_cache.SETUP_CACHE`, shared by every run of the process).
+
+    Only ``checks`` (the poses examined) belongs to one checker; the rest is the shared set-up.
     """
 
     def __init__(self, bounds, obstacles, place, rho: float, cell: float | None = None,
                  cover: Cover | None = None,
-                 compiled: bool | None = None) -> None:
-        self.bounds = np.asarray(bounds, dtype=np.float64)
-        self.obstacles = [np.asarray(o, dtype=np.float64) for o in obstacles]
+                 compiled: bool | None = None, cache: SetupCache | None = None) -> None:
+        bounds = np.array(bounds, dtype=np.float64)
         self.place = place
         self.rho = float(rho)
-        self.cover = cover or Cover(np.zeros((1, 2)), self.rho, np.zeros(2), 0.0)
-        self._disc_points = np.vstack([self.cover.centres, self.cover.inner_centre[None, :]])
+        cover = cover or Cover(np.zeros((1, 2)), self.rho, np.zeros(2), 0.0)
+        want = COMPILED if compiled is None else bool(compiled)
+        foot = _rigid_footprint(place) if want else None
+        verts, ostart = flat_obstacles(obstacles)
+        key = setup_key(bounds, verts, ostart, foot, self.rho, cover, cell, want)
+        self.setup = (SETUP_CACHE if cache is None else cache).get(
+            key, lambda: build(bounds, verts, ostart, foot, self.rho, cover, cell, want))
+        s = self.setup
+        self.bounds, self.cover, self.geoms, self.tree = s.bounds, s.cover, s.geoms, s.tree
+        self.cell, self.safe, self.doomed = s.cell, s.safe, s.doomed
+        self._disc_points = s.disc_points
+        self._kargs = s.kargs
+        self._no_out = np.zeros(0, dtype=np.int64)
         self.checks = 0
-        self.geoms = np.array([shapely.Polygon(o) for o in self.obstacles], dtype=object)
-        if len(self.geoms):
-            shapely.prepare(self.geoms)
-        self.tree = shapely.STRtree(self.geoms)
-        self.cell, self.safe, self.doomed = clearance_grids(self.geoms, self.bounds, self.cover,
-                                                            cell)
-        self._kargs: tuple | None = None
-        if COMPILED if compiled is None else compiled:
-            self._build_kernel_data()
+
+    @property
+    def obstacles(self) -> list[NDArray[np.float64]]:
+        """Each obstacle's (k, 2) vertices."""
+        return self.setup.obstacles
 
     @property
     def compiled(self) -> bool:
         """Whether batches go through the compiled kernel."""
         return self._kargs is not None
-
-    def _build_kernel_data(self) -> None:
-        """Flat arrays for :func:`pathviz._collide.first_hit`; leaves the kernel off if unusual."""
-        foot = _rigid_footprint(self.place)
-        if foot is None or not np.isfinite(self.bounds).all():
-            return
-        if any(not g.is_valid or not g.exterior.is_simple for g in self.geoms):
-            return
-        rings = [np.asarray(shapely.get_coordinates(g.exterior))[:-1] for g in self.geoms]
-        ostart = np.zeros(len(rings) + 1, dtype=np.int64)
-        ostart[1:] = np.cumsum([len(r) for r in rings])
-        verts = np.concatenate(rings) if rings else np.zeros((0, 2))
-        obox = (np.ascontiguousarray(shapely.bounds(self.geoms), dtype=np.float64)
-                if rings else np.zeros((0, 4)))
-        # Obstacles per bucket of a coarse grid: every obstacle whose bounding box comes within
-        # rho (plus slack for rounding) of the bucket, so it holds all a footprint whose reference
-        # point is in the bucket can touch. Lists are ascending (lowest index reported first).
-        xmin, ymin, xmax, ymax = (float(v) for v in self.bounds)
-        extent = max(xmax - xmin, ymax - ymin, 1e-9)
-        bsize = max(extent / 128.0, self.rho / 2.0, self.cell)
-        nbx = max(1, math.ceil((xmax - xmin) / bsize))
-        nby = max(1, math.ceil((ymax - ymin) / bsize))
-        pad = self.rho * (1 + 1e-9) + 1e-9 * (1.0 + extent + abs(xmin) + abs(ymin))
-        ids, owners = [], []
-        for k, (x0, y0, x1, y1) in enumerate(obox):
-            i0 = min(max(math.floor((x0 - pad - xmin) / bsize) - 1, 0), nbx - 1)
-            i1 = min(max(math.floor((x1 + pad - xmin) / bsize) + 1, 0), nbx - 1)
-            j0 = min(max(math.floor((y0 - pad - ymin) / bsize) - 1, 0), nby - 1)
-            j1 = min(max(math.floor((y1 + pad - ymin) / bsize) + 1, 0), nby - 1)
-            ii, jj = np.meshgrid(np.arange(i0, i1 + 1), np.arange(j0, j1 + 1), indexing="ij")
-            ids.append((ii * nby + jj).ravel())
-            owners.append(np.full(ii.size, k))
-        bid = np.concatenate(ids) if ids else np.zeros(0, dtype=np.int64)
-        bobs = np.concatenate(owners) if owners else np.zeros(0, dtype=np.int64)
-        order = np.lexsort((bobs, bid))
-        bid, bobs = bid[order].astype(np.int64), np.ascontiguousarray(bobs[order], dtype=np.int64)
-        bptr = np.zeros(nbx * nby + 1, dtype=np.int64)
-        bptr[1:] = np.cumsum(np.bincount(bid, minlength=nbx * nby))
-        self._kargs = (
-            foot, np.ascontiguousarray(self._disc_points, dtype=np.float64), float(self.rho),
-            np.ascontiguousarray(self.bounds), float(self.cell), self.safe, self.doomed,
-            obox, ostart, np.ascontiguousarray(verts[:, 0]), np.ascontiguousarray(verts[:, 1]),
-            np.array([xmin, ymin, bsize]), int(nbx), int(nby), bptr, bobs,
-            np.arange(len(rings), dtype=np.int64),
-        )
-        self._no_out = np.zeros(0, dtype=np.int64)
 
     def _hits(self, poses: NDArray[np.float64]) -> NDArray[np.int64]:
         """Per pose: -2 free, -1 outside the bounds, -3 colliding, else the obstacle touched."""

@@ -17,6 +17,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
+import numpy as np
 import shapely
 from pydantic import (
     AfterValidator,
@@ -88,6 +89,10 @@ def _simple_polygon(pts: list[Point], max_vertices: int) -> list[Point]:
         raise ValueError(f"a polygon needs at least 3 vertices, got {len(pts)}")
     if len(pts) > max_vertices:
         raise ValueError(f"too large: at most {max_vertices} vertices, got {len(pts)}")
+    from pathviz.geometry.rings import certainly_simple
+
+    if certainly_simple(np.array(pts, dtype=np.float64)):
+        return pts  # exact and compiled; shapely decides (and explains) the rest
     ring = shapely.LinearRing(pts)
     if not ring.convex_hull.area > 1e-12:
         raise ValueError("polygon is degenerate (its vertices are collinear)")

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 import shapely
@@ -47,12 +48,22 @@ def _cover(poly: shapely.Polygon, n: int) -> tuple[NDArray[np.float64], float]:
 def cover_polygon(points: NDArray[np.float64], max_discs: int = 5) -> Cover:
     """The tightest cover by up to ``max_discs`` equal discs spread along the body x axis.
 
+    Remembered for the last 64 outlines (a robot's cover is built once, not on every run); the
+    arrays of a remembered cover are read-only.
+
     Examples
     --------
     >>> c = cover_polygon(np.array([[-1.0, -1.0], [5.0, -1.0], [5.0, 1.0], [-1.0, 1.0]]))
     >>> len(c.centres), round(c.radius, 3), round(c.inner_radius, 3)
     (5, 1.166, 1.0)
     """
+    pts = np.ascontiguousarray(points, dtype=np.float64)
+    return _cover_of(pts.tobytes(), pts.shape, max_discs)
+
+
+@lru_cache(maxsize=64)
+def _cover_of(data: bytes, shape: tuple[int, ...], max_discs: int) -> Cover:
+    points = np.frombuffer(data, dtype=np.float64).reshape(shape)
     poly = shapely.Polygon(points)
     best: tuple[NDArray[np.float64], float] | None = None
     for n in range(1, max_discs + 1):
@@ -71,4 +82,6 @@ def cover_polygon(points: NDArray[np.float64], max_discs: int = 5) -> Cover:
                 inner_c, inner_r = np.asarray(c, dtype=float), r
     if not math.isfinite(radius):  # pragma: no cover - polygons are validated upstream
         raise ValueError("footprint has no finite cover")
+    for a in (centres, inner_c):
+        a.flags.writeable = False
     return Cover(centres, radius, inner_c, inner_r)
