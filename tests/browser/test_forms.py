@@ -220,6 +220,27 @@ def start_slow_run(a: Applet, speed: int) -> None:
     a.command("run")
 
 
+def test_after_the_server_refuses_a_run_the_status_says_so(applet):
+    # Validation unreachable: the applet cannot know the start collides; the server refuses it.
+    applet.page.route("**/api/validate", lambda route: route.abort())
+    try:
+        box = applet.get("scenario.obstacles[2]")
+        fill(applet, "robot", "start_x", str(sum(p[0] for p in box) / len(box)))
+        fill(applet, "robot", "start_y", str(sum(p[1] for p in box) / len(box)))
+        applet.wait("p.validationError !== null")
+        applet.page.locator("#scene").focus()
+        applet.page.keyboard.press("r")
+        applet.wait("p.mode === 'idle' && p.message && p.message.level === 'error'")
+        status = applet.page.locator("#status")
+        expect(status).to_contain_text("the server refused the run")
+        expect(status).to_contain_text("obstacle 2")
+        expect(status).not_to_contain_text("then Run")
+        fill(applet, "robot", "start_x", "2")  # an edit: the refusal is old news
+        expect(status).not_to_contain_text("refused")
+    finally:
+        applet.page.unroute("**/api/validate")
+
+
 def test_after_stop_the_statistics_are_what_was_drawn(applet):
     start_slow_run(applet, 50)
     applet.wait("p.applied > 20")
