@@ -18,9 +18,40 @@ EQUIVALENT: dict[tuple[str, int, int, str, str], str] = {
     ("src/pathviz/_collide.py", 44, 61, "core/NumberReplacer",
      "return 1 if det > 0.0 else (-1 if det < 0.0 else 0)"):
         "with left < 0 <= right, det = left - right < 0: the final 0 is unreachable",
+    ("src/pathviz/collision.py", 70, 39, "core/ReplaceOrWithAnd",
+     "if fp.ndim != 2 or fp.shape[0] < 3 or fp.shape[1] != 2 or not np.isfinite(fp).all():"):
+        "a model with under 3 footprint points cannot be built (cover_polygon raises); one with"
+        " 3-column points then reaches the kernel, which reads columns 0 and 1 as shapely does",
+    ("src/pathviz/collision.py", 144, 30, "core/NumberReplacer",
+     "pad = self.rho * (1 + 1e-9) + 1e-9 * (1.0 + extent + abs(xmin) + abs(ymin))"):
+        "pad = 2.000000001 rho puts more obstacles in each bucket; an obstacle that can be hit"
+        " is in it either way, and the lowest such index is reported",
+    ("src/pathviz/collision.py", 144, 50, "core/ReplaceBinaryOperator_Add_FloorDiv",
+     "pad = self.rho * (1 + 1e-9) + 1e-9 * (1.0 + extent + abs(xmin) + abs(ymin))"):
+        "only the rounding slack of the pad changes (by under 1e-9 times the extent): every"
+        " obstacle's buckets already reach one whole bucket (>= rho / 2) further",
+    ("src/pathviz/collision.py", 144, 26, "core/NumberReplacer",
+     "pad = self.rho * (1 + 1e-9) + 1e-9 * (1.0 + extent + abs(xmin) + abs(ymin))"):
+        "pad = (2 + 1e-9) rho puts more obstacles in each bucket; an obstacle that can be hit"
+        " is in it either way, and the lowest such index is reported",
+    ("src/pathviz/collision.py", 144, 46, "core/NumberReplacer",
+     "pad = self.rho * (1 + 1e-9) + 1e-9 * (1.0 + extent + abs(xmin) + abs(ymin))"):
+        "a rounding slack of 2 instead of 1 times 1e-9 only widens the pad (more obstacles per"
+        " bucket, the same answers)",
+    ("src/pathviz/collision.py", 150, 65, "core/NumberReplacer",
+     "j1 = min(max(math.floor((y1 + pad - ymin) / bsize) + 1, 0), nby - 1)"):
+        "a reference point within rho above the box is at most y1 + pad, so in bucket row j1"
+        " without the extra row (the pad and the extra row are each enough)",
+    ("src/pathviz/collision.py", 210, 74, "core/ReplaceComparisonOperator_Eq_LtE",
+     "doomed = self._any_in(self.doomed, discs[look, -1:]) & (hit[look] == -2)"):
+        "hit is only -2 (free) or -1 (bounds) at this point: <= -2 selects the same poses",
     ("src/pathviz/steering/_rs_words.py", 336, 0, "core/RemoveDecorator", "@jit"):
         "rs_batch is called from Python only (run_batch): uncompiled it calls the compiled"
         " rs_solve per goal and gives the same lengths, slower (benchmarks/bench_steering.py)",
+    ("src/pathviz/steering/_rs_words.py", 318, 15, "core/ReplaceUnaryOperator_USub_Invert",
+     "st = (low, -1, 0.0, 0.0, 0.0)"):
+        "the stand-in's code is only read by `st[1] >= 0` (the word solvers compare st[0]):"
+        " ~1 = -2 is as negative as -1",
     ("src/pathviz/run.py", 140, 34, "core/NumberReplacer",
      '"name": "warm-up", "bounds": [0, 0, 10, 10], '
      '"obstacles": [[[4, 4], [6, 4], [6, 6], [4, 6]]],'):
