@@ -61,3 +61,21 @@ def test_moving_the_goal_after_prm_requeries_the_kept_roadmap(applet):
     applet.wait("p.requery.saved !== null && !p.requery.busy && p.scenario.start[1] < 19")
     applet.drag_world((9.0, 14.0), (9.4, 14.0))  # the maze's first wall, moved a little
     applet.wait("p.mode === 'idle' && !p.requery.kept && p.received === 0")
+
+
+def test_the_saved_work_is_said_in_czech(applet):
+    applet.open("/cs/")
+    applet.page.select_option("#example", "maze_holonomic")
+    applet.command("openExample")
+    applet.wait("p.scenario.name === 'maze_holonomic' && p.validation !== null")
+    applet.choose_planner("prm")
+    applet.set_speed(None)
+    applet.command("run")
+    applet.wait("p.mode === 'done' && p.requery.kept", timeout=60_000)
+    goal = applet.get("scenario.goal")
+    applet.drag_world((goal[0], goal[1]), (36.0, 20.0))
+    applet.wait("p.requery.saved !== null && !p.requery.busy && p.scenario.goal[1] > 19.9",
+                timeout=30_000)
+    text = applet.get("statusText")
+    assert text.startswith("Nový dotaz na zachované cestovní mapě") and "% kontrol" in text
+    assert "ušetřeno" in text and applet.get("message.text") == text
