@@ -48,9 +48,11 @@ export class RunCheck {
         if (title) {
           if (!b.dataset.title) b.dataset.title = b.title;
           b.title = title;
+          b.setAttribute("aria-describedby", "status");
         } else if (b.dataset.title) {
           b.title = b.dataset.title;
           delete b.dataset.title;
+          b.removeAttribute("aria-describedby");
         }
       }
     }

@@ -79,6 +79,7 @@ def test_bad_planner_fields_stop_run_and_are_named_all_at_once(applet):
         expect(field(applet, "planner", name)).to_have_class("field invalid")
         expect(field(applet, "planner", name).locator(".hint")).to_have_text(why)
     expect(run_button(applet)).to_be_disabled()
+    expect(run_button(applet)).to_have_attribute("aria-describedby", "status")
     expect(applet.page.locator("[data-command=step]")).to_be_disabled()
     status = applet.page.locator("#status")
     for label in ("Range", "Goal bias", "Time limit", "Max nodes"):
@@ -101,6 +102,7 @@ def test_bad_planner_fields_stop_run_and_are_named_all_at_once(applet):
                         ("max_nodes", "3000")]:
         fill(applet, "planner", name, value)
     expect(run_button(applet)).to_be_enabled()
+    expect(run_button(applet)).not_to_have_attribute("aria-describedby", "status")
     applet.wait("p.settings.params.range === 3 && p.settings.params.max_nodes === 3000")
     applet.set_speed(None)
     applet.command("run")
