@@ -62,6 +62,7 @@ async function boot() {
   };
   split.onDone = sideButtons;
   const runSide = () => {
+    if (split.running) return;
     const picked = choices(2);
     const seed = seedValue();
     if (!picked) return;

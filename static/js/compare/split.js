@@ -143,8 +143,12 @@ export class SplitView {
       let more = false;
       for (const p of this.panels) {
         if (p.loading) { more = true; continue; }
-        more = p.sr.tick(now, dt) || more;
-        p.sr.paint(p.ctx, p.camera, now);
+        const active = p.sr.tick(now, dt);
+        more ||= active;
+        if (active || p.sr.app.dirty) {
+          p.sr.app.dirty = false;
+          p.sr.paint(p.ctx, p.camera, now);
+        }
       }
       if (!more || now - this.captionAt > CAPTION_MS) {
         this.captionAt = now;
