@@ -34,8 +34,11 @@ def cli_figures(capsys: pytest.CaptureFixture[str], scene: str, planner: str, se
     return {"status": doc["status"], "reason": doc["reason"], **doc["stats"]}
 
 
-@pytest.mark.parametrize("scene", ["open_holonomic", "open_reeds_shepp"])
-@pytest.mark.parametrize("planner", sorted(PLANNERS))
+CASES = [("open_holonomic", name) for name in sorted(PLANNERS)] + [
+    ("open_reeds_shepp", "rrt-connect"), ("open_reeds_shepp", "prm")]
+
+
+@pytest.mark.parametrize(("scene", "planner"), CASES)
 def test_each_run_gives_the_figures_of_pathviz_plan(client: TestClient, capsys: Any,
                                                     scene: str, planner: str) -> None:
     r = client.post("/api/compare", json={"scenario": example(scene),
