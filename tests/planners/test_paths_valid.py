@@ -40,6 +40,11 @@ VARIANTS: dict[str, tuple[str, dict[str, Any]]] = {
     "rrt-star": ("rrt-star", {"improve_iterations": 50}),
     "kpiece": ("kpiece", {}),
 }
+# PRM* builds and searches its roadmap with PRM's code, only with more neighbours: it is swept
+# over one case per robot model (a directed roadmap for the Dubins car among them).
+OPTIMAL = {"prm-star": ("prm-star", {"improve_iterations": 50})}
+OPTIMAL_CASES = [("maze_holonomic", "holonomic"), ("maze_diff_drive", "diff_drive"),
+                 ("open_dubins", "dubins"), ("parallel_parking_reeds_shepp", "reeds_shepp")]
 # (example, model): each bundled example with its own robot, and turned into other robots where
 # the result is solvable (found by these planners at both seeds).
 CASES = [
@@ -95,7 +100,7 @@ def event_problems(scenario: Any, events: list[Event]) -> list[str]:
 def run(scenario: Any, variant: str, seed: int, params: dict[str, Any]
         ) -> tuple[list[Event], SolutionFound | None]:
     """The run's events (shortcutting off) and, if solved, its path shortcut."""
-    planner, own = VARIANTS[variant]
+    planner, own = {**VARIANTS, **OPTIMAL}[variant]
     s = setup(scenario, planner, {**own, **BUDGET, **params, "shortcut": False}, seed)
     events = list(run_setup(s))
     raw = events[-2] if len(events) > 1 else None
@@ -121,6 +126,12 @@ def test_paths_are_valid(name: str, model: str, variant: str) -> None:
     scenario = example_as(name, model)
     for seed, res in RUNS:
         assert_valid(scenario, variant, seed, res)
+
+
+@pytest.mark.parametrize("variant", sorted(OPTIMAL))
+@pytest.mark.parametrize("name,model", OPTIMAL_CASES)
+def test_optimal_planners_paths_are_valid(name: str, model: str, variant: str) -> None:
+    test_paths_are_valid(name, model, variant)
 
 
 @pytest.mark.parametrize("variant", sorted(VARIANTS))

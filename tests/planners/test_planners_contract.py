@@ -61,8 +61,10 @@ def test_solves_example(planner, name):
 @pytest.mark.parametrize("planner", PLANNER_NAMES)
 def test_same_seed_same_events(planner):
     def run(seed):
-        return [e.to_dict() for e in plan(load_example("maze_holonomic"), planner,
-                                          {"max_nodes": 150}, seed=seed)][:-1]
+        # all but the last event (its elapsed time), and an anytime planner's times of improvement
+        return [{k: v for k, v in e.to_dict().items() if k != "elapsed_s"}
+                for e in plan(load_example("maze_holonomic"), planner, {"max_nodes": 150},
+                              seed=seed)][:-1]
 
     first, second = run(7), run(7)
     assert first == second

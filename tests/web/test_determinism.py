@@ -17,7 +17,8 @@ ROBOTS = {"holonomic": {}, "diff_drive": {}, "dubins": {"turning_radius": 1.0},
           "reeds_shepp": {"turning_radius": 1.0}}
 PLANNER_RUNS = [("prm", {}), ("rrt", {"range": 3.0}), ("rrt-connect", {"range": 3.0}),
                 ("est", {"bidirectional": True}), ("est", {"bidirectional": False}),
-                ("rrt-star", {"range": 3.0, "improve_iterations": 40}), ("kpiece", {"range": 3.0})]
+                ("rrt-star", {"range": 3.0, "improve_iterations": 40}), ("kpiece", {"range": 3.0}),
+                ("prm-star", {"improve_iterations": 40})]
 BUDGET = {"max_nodes": 120, "time_limit": 10.0}  # REST allows at most the 10 s request timeout
 
 
@@ -36,7 +37,7 @@ def test_every_planner_is_covered():
 @pytest.mark.parametrize("model", list(ROBOTS))
 @pytest.mark.parametrize(("planner", "extra"), PLANNER_RUNS,
                          ids=["prm", "rrt", "rrt-connect", "est-two-trees", "est-one-tree",
-                              "rrt-star", "kpiece"])
+                              "rrt-star", "kpiece", "prm-star"])
 def test_library_rest_and_websocket_agree(client, talk, helpers, model, planner, extra):
     scene, params, seed = small_scene(model), {**BUDGET, **extra}, 7
     lib = helpers.strip_times(helpers.reference(scene, planner, params, seed))

@@ -6,6 +6,7 @@ from pathviz.planners.base import Planner
 from pathviz.planners.est import EST
 from pathviz.planners.kpiece import KPIECE
 from pathviz.planners.prm import PRM
+from pathviz.planners.prm_star import PRMStar
 from pathviz.planners.rrt import RRT
 from pathviz.planners.rrt_connect import RRTConnect
 from pathviz.planners.rrt_star import RRTStar
@@ -13,4 +14,4 @@ from pathviz.planners.rrt_star import RRTStar
 __all__ = ["Planner", "PLANNERS"]
 
 PLANNERS: dict[str, type[Planner]] = {
-    p.name: p for p in (PRM, RRT, RRTConnect, EST, RRTStar, KPIECE)}
+    p.name: p for p in (PRM, RRT, RRTConnect, EST, RRTStar, PRMStar, KPIECE)}

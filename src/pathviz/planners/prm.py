@@ -136,9 +136,14 @@ class PRM(Planner):
                     yield from self._try_edge(space, rm, a, b)
 
     def _near(self, nn: LinearNeighbors, q: NDArray[np.float64], exclude: int) -> list[int]:
-        idx, dist = nn.k_nearest(q, self.p["neighbors"] + 1)
+        k = self.neighbours()
+        idx, dist = nn.k_nearest(q, k + 1)
         return [int(j) for j, d in zip(idx, dist, strict=True)
-                if j != exclude and d <= self.p["max_edge"]][: self.p["neighbors"]]
+                if j != exclude and d <= self.p["max_edge"]][:k]
+
+    def neighbours(self) -> int:
+        """How many nearest nodes a node tries to join (PRM: the ``neighbors`` parameter)."""
+        return int(self.p["neighbors"])
 
     def _try_edge(self, space: PlanningSpace, rm: Roadmap, a: int, b: int
                   ) -> Generator[Event, None, bool]:
@@ -159,7 +164,7 @@ class PRM(Planner):
                 links: bool = False) -> Solve:
         rm = self.roadmap
         assert rm is not None
-        k = self.p["neighbors"]
+        k = self.neighbours()
         near_start = [int(v) for v in rm.nn.k_nearest(problem.start, k)[0]]
         near_goal = [int(v) for v in rm.nn_into.k_nearest(problem.goal, k)[0]]
         starts = yield from self._links(space, problem.start, near_start, True, links)

@@ -1,0 +1,67 @@
+"""PRM*: a roadmap whose nodes join their k(n) nearest neighbours, k growing with log n, and which
+keeps growing after the first path, each cheaper path reported.
+
+Karaman and Frazzoli, "Sampling-based algorithms for optimal motion planning", IJRR 2011 (k-nearest
+PRM*, Algorithm 5): with k(n) = ``rewire_factor`` * e (1 + 1/d) log n (d the dimension of the
+configuration space, ``rewire_factor`` >= 1) the shortest path in the roadmap converges to the
+optimum as the roadmap grows, where PRM's fixed k gives no such guarantee. The roadmap is built
+and searched as PRM's (:mod:`pathviz.planners.prm`), directed for cars that cannot reverse, and
+kept for further queries. After the first path the roadmap grows for ``improve_iterations`` more
+samples (or until the budget ends), searched again after each batch.
+"""
+
+from __future__ import annotations
+
+import math
+
+from pathviz.events import CostImproved
+from pathviz.params import Param
+from pathviz.planners.base import Solve
+from pathviz.planners.prm import PRM, Roadmap
+from pathviz.problem import Problem, Termination
+from pathviz.space import PlanningSpace
+from pathviz.steering.base import LocalPath
+
+__all__ = ["PRMStar"]
+
+_EPS = 1e-9
+
+
+class PRMStar(PRM):
+    name = "prm-star"
+    label = "PRM*"
+    summary = ("PRM whose nodes join their k(n) ~ log n nearest, growing after the first path: "
+               "the path keeps getting shorter (asymptotically optimal).")
+    params = (PRM.params[0],
+              Param("rewire_factor", float, 1.1, 1.0, 10.0,
+                    "Neighbours joined: this times e(1 + 1/d) log n (1 is the theory's bound)"),
+              Param("improve_iterations", int, 300, 0, 2_000_000,
+                    "After the first path, add this many more samples to improve it "
+                    "(0: stop at the first path)"),
+              *PRM.params[2:])
+
+    def neighbours(self) -> int:
+        n = len(self.roadmap) if self.roadmap is not None else 1
+        d = self.roadmap.space.model.dim if self.roadmap is not None else 3
+        return max(1, math.ceil(self.p["rewire_factor"] * math.e * (1 + 1 / d)
+                                * math.log(max(n, 2))))
+
+    def solve(self, space: PlanningSpace, problem: Problem, term: Termination) -> Solve:
+        self.roadmap = rm = Roadmap(space)
+        best: list[LocalPath] | None = None
+        best_cost, first = math.inf, None
+        while True:
+            if len(rm):
+                found = yield from self._search(space, problem, term)
+                cost = math.inf if found is None else sum(p.cost for p in found)
+                if found is not None and cost < best_cost - _EPS:
+                    best, best_cost = found, cost
+                    first = self.iterations if first is None else first
+                    yield CostImproved(self.iterations, cost, sum(p.length for p in found),
+                                       self.nodes, term.elapsed())
+            if first is not None and self.iterations - first >= self.p["improve_iterations"]:
+                self.stop = f"improved for {self.p['improve_iterations']} samples"
+                return best
+            if self.stop_reason(term) is not None:
+                return best
+            yield from self._grow(space, term)
