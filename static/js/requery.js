@@ -12,6 +12,7 @@ import { clone } from "./scene.js";
 import { lang, t } from "./strings.js";
 
 const FOLLOW_MS = 4;
+const PATIENCE_MS = 300; // a query running longer is cancelled when the start or goal moves on
 
 /** True when scenes `a` and `b` differ in nothing but their start and goal. */
 export function onlyEndsMoved(a, b) {
@@ -59,6 +60,8 @@ export class Requery {
     this.query = null; // the query being streamed, or the last one
     this.wanted = null; // [start, goal] to query when the current query ends
     this.saved = null; // figures of the last finished query
+    this.cancels = 0; // queries cancelled because the start or goal moved on
+    this.stopped = 0; // queries the server reported stopped
   }
 
   /** After a run ends: keep a PRM run's socket (true), so its roadmap can be queried. */
@@ -82,6 +85,10 @@ export class Requery {
     if (st.run !== this.roadmapRun && st.run !== this.query) return false;
     this.wanted = [clone(scenario.start), clone(scenario.goal)];
     if (!this.busy) this.send();
+    else if (!this.query.cancelled && performance.now() - this.query.t0 > PATIENCE_MS) {
+      this.query.cancelled = this.stream.cancel(); // a query growing the roadmap: the newer poses first
+      this.cancels += this.query.cancelled ? 1 : 0;
+    }
     return true;
   }
 
@@ -141,6 +148,7 @@ export class Requery {
 
   finish(q) {
     q.reported = true;
+    if (q.result.status === "stopped") this.stopped++;
     this.roadmapRun = q; // its drawing holds the roadmap now, grown or not
     const built = q.meta.query?.built ?? {};
     const s = q.result.stats ?? {};
@@ -152,7 +160,7 @@ export class Requery {
     const none = q.result.status === "solved" ? "" : `${t(`msg.${q.result.status}`, q.result.reason ?? "")}: `;
     this.saved.text = none + text;
     q.status = this.saved.text;
-    this.app.message(this.saved.text, q.result.status === "solved" ? "success" : "info");
+    if (!(q.cancelled && this.wanted)) this.app.message(this.saved.text, q.result.status === "solved" ? "success" : "info");
     this.app.store.set({ runState: "done" });
     if (this.wanted) this.send();
   }
@@ -176,6 +184,11 @@ export class Requery {
 
   /** What tests and the curious may read. */
   snapshot() {
-    return { kept: Boolean(this.kept), roadmap: this.kept ? { ...this.kept } : null, busy: this.busy, saved: this.saved ? { ...this.saved } : null };
+    const q = this.query;
+    return {
+      kept: Boolean(this.kept), roadmap: this.kept ? { ...this.kept } : null, busy: this.busy,
+      busyMs: this.busy ? performance.now() - q.t0 : 0, cancels: this.cancels, stopped: this.stopped,
+      goal: q?.meta.scenario.goal ?? null, saved: this.saved ? { ...this.saved } : null,
+    };
   }
 }

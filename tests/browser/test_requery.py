@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
@@ -79,3 +80,37 @@ def test_the_saved_work_is_said_in_czech(applet):
     text = applet.get("statusText")
     assert text.startswith("Nový dotaz na zachované cestovní mapě") and "% kontrol" in text
     assert "ušetřeno" in text and applet.get("message.text") == text
+
+
+WALLED = {  # the goal is walled in: every query grows the roadmap until its time limit
+    "name": "walled", "bounds": [0, 0, 20, 20],
+    "obstacles": [[[13, 13], [17, 13], [17, 13.5], [13, 13.5]],
+                  [[13, 16.5], [17, 16.5], [17, 17], [13, 17]],
+                  [[13, 13], [13.5, 13], [13.5, 17], [13, 17]],
+                  [[16.5, 13], [17, 13], [17, 17], [16.5, 17]]],
+    "robot": {"model": "holonomic", "footprint": [[0.3, -0.3], [0.3, 0.3], [-0.3, 0.3],
+                                                  [-0.3, -0.3]]},
+    "start": [2, 2, 0], "goal": [15, 15, 0]}
+
+
+def test_a_long_query_gives_way_to_newer_poses(applet, tmp_path):
+    scene = tmp_path / "walled.json"
+    scene.write_text(json.dumps(WALLED), encoding="utf-8")
+    applet.page.set_input_files("#upload", str(scene))
+    applet.wait("p.scenario.name === 'walled' && p.validation !== null")
+    applet.choose_planner("prm")
+    applet.set_param("time_limit", 1)
+    applet.page.locator("#planner-form input[name=flood_fill]").uncheck()
+    applet.set_speed(None)
+    applet.command("run")
+    applet.wait("p.mode === 'done' && p.requery.kept", timeout=60_000)
+    same = ("Math.hypot(p.requery.goal[0] - p.scenario.goal[0], "
+            "p.requery.goal[1] - p.scenario.goal[1]) < 1e-9")
+    applet.drag_world((15.0, 15.0), (14.5, 15.5))
+    applet.wait(f"p.requery.busy && p.requery.busyMs > 400 && {same}")
+    applet.drag_world((14.5, 15.5), (15.5, 14.5))  # while that query grows the roadmap
+    applet.wait(f"!p.requery.busy && {same} && Math.abs(p.scenario.goal[0] - 15.5) < 0.05",
+                timeout=30_000)
+    got = applet.get("requery")
+    assert got["stopped"] >= 1 and got["cancels"] >= got["stopped"] and got["kept"]
+    assert got["saved"]["status"] == "no_path" and "time limit" in applet.get("statusText")
