@@ -64,7 +64,8 @@ def test_the_czech_applet_shows_the_servers_texts_in_czech(page):
     titles = page.eval_on_selector_all("#example option[value]:not([value=''])",
                                        "os => os.map(o => o.title)")
     assert titles and all(t in cs_texts.TEXTS.values() for t in titles), titles
-    labels = page.eval_on_selector_all("#planner-form .params label", "ls => ls.map(l => l.textContent)")
+    labels = page.eval_on_selector_all("#planner-form .params label",
+                                       "ls => ls.map(l => l.textContent)")
     assert labels and all(any(lab.startswith(v) for v in cs_texts.PARAM_LABELS.values())
                           for lab in labels), labels
     # A refusal the server writes: the start placed inside an obstacle.

@@ -13,6 +13,8 @@ const BUTTONS = {
   run: { key: "demo.run", icon: "▶" },
 };
 const TYPING = new Set(["INPUT", "SELECT", "TEXTAREA"]);
+const BASE_FONT_PX = 15; // base.css: the root font size the demos' heights are written for
+const MARGIN_PX = 24; // around the scene's bounds
 
 export class DemoShell {
   /** `options`: {controls: names of BUTTONS, bounds: [x0, y0, x1, y1] shown, height (px), label}. */
@@ -115,16 +117,33 @@ export class DemoShell {
     this.narration.textContent = text;
   }
 
-  /** Show the world rectangle `bounds` whole. */
+  /** Show the world rectangle `bounds` whole (the canvas takes the height it needs for it). */
   fit(bounds = this.options.bounds) {
     this.options.bounds = bounds;
-    this.camera = fitBounds(this.camera, bounds, 24);
+    if (this.heightFor(this.camera.width) !== this.camera.height) {
+      this.layout();
+      return;
+    }
+    this.camera = fitBounds(this.camera, bounds, MARGIN_PX);
     this.invalidate();
+  }
+
+  /**
+   * The canvas height at `width`: the demo's own height, grown with the font size (on a
+   * projector tutorial.css enlarges the page) and further, up to 55% of the window, until the
+   * scene's bounds fill the width.
+   */
+  heightFor(width) {
+    const rem = parseFloat(getComputedStyle(document.documentElement).fontSize) || BASE_FONT_PX;
+    const base = Math.round(this.options.height * Math.max(1, rem / BASE_FONT_PX));
+    const [x0, y0, x1, y1] = this.options.bounds;
+    const fill = 2 * MARGIN_PX + (width - 2 * MARGIN_PX) * (y1 - y0) / Math.max(1e-9, x1 - x0);
+    return Math.max(base, Math.min(Math.round(fill), Math.round(0.55 * window.innerHeight)));
   }
 
   layout() {
     const width = Math.max(200, Math.round(this.stage.clientWidth || 600));
-    const height = this.options.height;
+    const height = this.heightFor(width);
     const dpr = window.devicePixelRatio || 1;
     this.canvas.width = Math.round(width * dpr);
     this.canvas.height = Math.round(height * dpr);
