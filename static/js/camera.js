@@ -77,3 +77,14 @@ export function relativeTransform(from, to) {
 function clamp(v, lo, hi) {
   return Math.min(hi, Math.max(lo, v));
 }
+
+/** Set the context to draw in world metres (lengths in pixels are then `px / camera.scale`). */
+export function toWorld(ctx, cam) {
+  const s = cam.scale * cam.dpr;
+  ctx.setTransform(s, 0, 0, -s, (cam.width / 2 - cam.cx * cam.scale) * cam.dpr,
+    (cam.height / 2 + cam.cy * cam.scale) * cam.dpr);
+}
+
+export function toScreen(ctx, cam) {
+  ctx.setTransform(cam.dpr, 0, 0, cam.dpr, 0, 0);
+}

@@ -1,7 +1,7 @@
 // Planner events in words, for the status line: "sample 37 rejected: collides with obstacle 3".
 
 import { TREE_NAMES } from "./palette.js";
-import { lang } from "./strings.js";
+import { lang, t } from "./strings.js";
 
 const fmt = (v, d = 2) => (typeof v === "number" ? v.toFixed(d) : "?");
 const at = (p) => `(${fmt(p[0], 1)}, ${fmt(p[1], 1)})`;
@@ -13,7 +13,19 @@ export function obstacleWords(obstacle) {
 
 /** One line about `ev` in the page's language; `ctx.iteration`: the last sample's iteration. */
 export function describe(ev, ctx = {}) {
+  if (ev.type === "rewire" || ev.type === "improved") return describeAnytime(ev);
   return lang() === "cs" ? describeCs(ev, ctx) : describeEn(ev, ctx);
+}
+
+/** An anytime planner's events (RRT*, PRM*): both languages from the strings catalogue. */
+function describeAnytime(ev) {
+  const n = (v) => (lang() === "cs" ? decimal(v) : fmt(v));
+  if (ev.type === "rewire") {
+    const v = { id: ev.id, parent: ev.parent, saved: n(ev.saved) };
+    return t("ev.rewire", `node ${v.id} rewired: through its new parent ${v.parent} it and its subtree are ${v.saved} cheaper`, v);
+  }
+  const v = { iteration: ev.iteration, cost: n(ev.cost), length: n(ev.length), nodes: ev.nodes, time: n(ev.elapsed_s) };
+  return t("ev.improved", `path improved at iteration ${v.iteration}: cost ${v.cost}, ${v.length} m long, ${v.nodes} nodes, after ${v.time} s of computing`, v);
 }
 
 function describeEn(ev, ctx) {
@@ -46,7 +58,7 @@ function describeEn(ev, ctx) {
       return `solution found: ${fmt(ev.length)} m (${fmt(ev.raw_length)} m before shortcutting)`;
     case "finished": {
       const word = { solved: "solved", no_path: "no path", stopped: "stopped" }[ev.status] ?? ev.status;
-      return `${word}: ${ev.reason}`;
+      return ev.reason?.startsWith("no path") ? ev.reason : `${word}: ${ev.reason}`;
     }
     default:
       return `${ev.type} event`;
@@ -88,7 +100,11 @@ function describeCs(ev, ctx) {
     case "solution":
       return `cesta nalezena: ${decimal(ev.length)} m (${decimal(ev.raw_length)} m před zkracováním)`;
     case "finished": {
-      // The server's reason is English free text: Czech says the outcome only.
+      // The server's reason is English free text: Czech says the outcome only, and whether the
+      // flood fill proved that no path exists (pathviz.reachability).
+      const closed = /^no path exists: the (start|goal)'s region/.exec(ev.reason ?? "");
+      if (closed) return `cesta neexistuje: oblast ${closed[1] === "goal" ? "cíle je od startu" : "startu je od cíle"} uzavřená, neprojede ani kruh vepsaný do obrysu robota`;
+      if (ev.status === "no_path") return "cesta nenalezena: pravděpodobnostní plánovač tím nedokázal, že žádná neexistuje (delší běh nebo jiný seed ji může najít)";
       return { solved: "vyřešeno: cesta nalezena", no_path: "cesta nenalezena", stopped: "zastaveno" }[ev.status] ?? ev.status;
     }
     default:

@@ -34,6 +34,8 @@ export const SHORTCUTS = [
   { keys: ["c"], command: "overlayCspace", label: "Overlay: configuration-space obstacles" },
   { keys: ["k"], command: "overlayChecks", label: "Overlay: collision checks of the last motion" },
   { keys: ["b"], command: "overlayBounds", label: "Overlay: bounding volumes" },
+  { keys: ["j"], command: "overlayRejected", label: "Keep every rejected motion drawn" },
+  { keys: ["m"], command: "presenter", label: "Presenter mode: full screen, large drawing (M or Esc leaves)" },
 ];
 
 function keyName(e) {

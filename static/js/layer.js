@@ -4,16 +4,21 @@
 // old bitmap is shown moved and scaled to the new view, so panning over 20,000 edges stays smooth.
 // Canvas drawing is recorded and rasterised later, at the first read; a one-pixel read after each
 // chunk makes the rasterising happen inside the time box instead of in one long frame. Edges
-// outside the view are skipped.
+// outside the view are skipped. Edges replaced in place (an RRT* rewire) are redrawn the same way
+// as for a camera change: the whole layer is rebuilt into the second canvas while the first stays
+// shown, and a rebuild is started again only once it is complete and more edges were replaced.
 
 import { cameraKey, relativeTransform, visibleWorld, worldMatrix } from "./camera.js";
 import { tracePath } from "./localpath.js";
-import { COLORS } from "./palette.js";
+import { COLORS, STYLE } from "./palette.js";
 
 const EDGE_PX = 1.25;
 const NODE_PX = 2.5;
 const CUSP_PX = 2.2;
 const CHUNK = 160;
+
+/** The layer's bitmap is valid for one view and one line scale (presenter mode draws thicker). */
+const keyOf = (camera) => `${cameraKey(camera)}|${STYLE.scale}`;
 
 function makeCanvas() {
   return typeof OffscreenCanvas === "function" ? new OffscreenCanvas(1, 1) : document.createElement("canvas");
@@ -28,6 +33,7 @@ class Surface {
     this.key = null;
     this.drawn = 0;
     this.revision = -1;
+    this.edits = 0;
     this.run = null;
   }
 
@@ -42,12 +48,13 @@ class Surface {
       this.ctx.clearRect(0, 0, w, h);
     }
     this.camera = camera;
-    this.key = cameraKey(camera);
+    this.key = keyOf(camera);
     const [x0, y0, x1, y1] = visibleWorld(camera);
     const m = 4 / camera.scale;
     this.view = [x0 - m, y0 - m, x1 + m, y1 + m];
     this.run = run;
     this.revision = run ? run.revision : -1;
+    this.edits = run ? run.edits ?? 0 : 0;
     this.drawn = 0;
   }
 
@@ -77,7 +84,8 @@ export class EdgeLayer {
   completeFor(run, camera) {
     const f = this.front;
     return !this.rebuilding && run !== null && f.run === run && f.revision === run.revision
-      && f.key === cameraKey(camera) && f.drawn === run.items.length;
+      && f.key === keyOf(camera) && f.drawn === run.items.length
+      && f.edits === (run.edits ?? 0);
   }
 
   /**
@@ -85,14 +93,14 @@ export class EdgeLayer {
    */
   sync(run, camera, budgetMs = 6) {
     const deadline = performance.now() + budgetMs;
-    const key = cameraKey(camera);
+    const key = keyOf(camera);
     const revision = run ? run.revision : -1;
     const f = this.front;
     if (f.run !== run || f.revision !== revision) {
       // A new run, or the run was rewound: nothing old is worth showing.
       f.begin(run, camera);
       this.rebuilding = false;
-    } else if (f.key !== key) {
+    } else if (f.key !== key || f.edits !== (run?.edits ?? 0)) {
       const b = this.back;
       if (!this.rebuilding || b.key !== key || b.run !== run || b.revision !== revision) {
         b.begin(run, camera);
@@ -102,6 +110,7 @@ export class EdgeLayer {
     if (!run) return;
     const end = run.items.length;
     if (this.rebuilding) {
+      if (f.key === key) f.drawUpTo(end, deadline); // edits only: new edges show meanwhile
       if (this.back.drawUpTo(end, deadline)) {
         [this.front, this.back] = [this.back, this.front];
         this.rebuilding = false;
@@ -115,7 +124,7 @@ export class EdgeLayer {
   paint(ctx, camera) {
     const f = this.front;
     if (!f.camera || !f.run) return;
-    if (f.key === cameraKey(camera)) {
+    if (f.key === keyOf(camera)) {
       ctx.drawImage(f.canvas, 0, 0);
       return;
     }
@@ -133,7 +142,7 @@ export class EdgeLayer {
 function drawItems(ctx, camera, view, items, from, to) {
   const m = worldMatrix(camera);
   ctx.setTransform(m[0], m[1], m[2], m[3], m[4], m[5]);
-  const px = 1 / camera.scale;
+  const px = STYLE.scale / camera.scale;
   const fwd = [null, null, null], rev = [null, null, null], nodes = [null, null, null];
   const cusps = [];
   const [vx0, vy0, vx1, vy1] = view;

@@ -6,6 +6,7 @@ import { api, request } from "./api.js";
 import { App } from "./app.js";
 import { worldToScreen } from "./camera.js";
 import { compareHref } from "./compare/source.js";
+import { classroom } from "./classroom.js";
 import { Controller } from "./controller.js";
 import { bindKeys, renderHelp } from "./keys.js";
 import { Exporter } from "./export.js";
@@ -13,6 +14,7 @@ import { EdgeLayer } from "./layer.js";
 import { Library } from "./library.js";
 import { MenuButton } from "./menu.js";
 import { animating } from "./paint_run.js";
+import { STYLE } from "./palette.js";
 import { Panels } from "./panels.js";
 import { PlannerForm, paramsFor, withCaps } from "./planner_form.js";
 import { SPEEDS } from "./playback.js";
@@ -157,6 +159,8 @@ async function boot() {
   const tools = new Tools(app, runner, root);
   const exportMenu = new MenuButton(document.getElementById("export-button"), document.getElementById("export-menu"));
   Object.assign(commands, tools.commands(), new Exporter(app, canvas, root).commands(), { exportMenu: () => exportMenu.toggle() });
+  const room = classroom(root, app);
+  Object.assign(commands, room.commands, { escape: room.escape(commands.escape) });
   root.addEventListener("click", (e) => {
     const b = e.target.closest("button");
     if (!b || b.disabled) return;
@@ -224,6 +228,7 @@ async function boot() {
       seen = app.store.version;
       panelsAt = now;
       panels.render(st, runner, app.history);
+      room.picks.render();
       const running = st.mode === "planning" || st.mode === "paused";
       const loaded = st.loads !== loads;  // a new scene: its values replace refused entries
       loads = st.loads;
@@ -276,6 +281,11 @@ async function boot() {
     get scenarioId() { return app.state.scenarioId; },
     get shareUrl() { return app.state.share?.url ?? null; },
     get camera() { return { ...app.camera }; },
+    /** Presenter mode: "off", "fullscreen", or "window" (full screen refused). */
+    get presenter() { return root.dataset.presenter ?? "off"; },
+    get drawScale() { return STYLE.scale; },
+    get keptRejected() { return room.keptRejected(); },
+    get tourStep() { return room.tour.open ? room.tour.step : null; },
     /** Milliseconds of work in each of the last frames (up to 32768), oldest first. */
     get frameWork() {
       const n = Math.min(frames, work.length);
@@ -290,6 +300,7 @@ async function boot() {
       return { x: r.left + sx, y: r.top + sy };
     },
   });
+  room.start();
   root.dataset.ready = "true";
 }
 

@@ -1,12 +1,14 @@
 // Painters for what changes every frame of a run: recent samples, rejected motions flashing where
-// they collided, EST's choice of node, the trees' connection, the solution and the collision-check
-// poses of the last motion. Finished edges are in the edge layer, not here.
+// they collided (all of them kept when the "rejected" overlay is on), EST's choice of node, the
+// trees' connection, the solution and the collision-check poses of the last motion. Finished
+// edges are in the edge layer, not here. Sizes are CSS pixels times STYLE.scale.
 
-import { worldToScreen } from "./camera.js";
+import { toScreen, toWorld, worldToScreen } from "./camera.js";
 import { placePoints, robotOutlines } from "./geometry.js";
 import { samplePath, tracePath } from "./localpath.js";
-import { COLORS } from "./palette.js";
-import { toScreen, toWorld } from "./view.js";
+import { COLORS, font, STYLE } from "./palette.js";
+import { paintRejected } from "./rejected.js";
+import { paintRewires, rewiring } from "./rewired.js";
 
 export const FLASH_MS = 700;
 const MAX_FLASHES = 6;
@@ -14,8 +16,10 @@ const MAX_FLASHES = 6;
 export function paintRun(ctx, cam, state) {
   const run = state.run;
   const now = state.now ?? performance.now();
+  if (state.overlays.rejected) paintRejected(ctx, cam, run);
   paintSamples(ctx, cam, run);
   paintFlashes(ctx, cam, run, state.scenario.robot, now);
+  paintRewires(ctx, cam, run, now);
   if (run.expand) {
     const p = run.pose(run.expand.tree, run.expand.id);
     if (p) ring(ctx, cam, p, 10 + 8 * Math.min(1, run.expand.weight ?? 0), COLORS.tree[run.expand.tree] ?? "#000");
@@ -28,7 +32,8 @@ export function paintRun(ctx, cam, state) {
 
 /** True while something on screen still fades (so the frame loop keeps drawing). */
 export function animating(run, now) {
-  return Boolean(run && run.flashes.length && now - run.flashes[run.flashes.length - 1].t < FLASH_MS);
+  return Boolean(run && run.flashes.length && now - run.flashes[run.flashes.length - 1].t < FLASH_MS)
+    || rewiring(run, now);
 }
 
 function paintSamples(ctx, cam, run) {
@@ -39,8 +44,9 @@ function paintSamples(ctx, cam, run) {
     ctx.globalAlpha = last ? 1 : 0.15 + (0.55 * i) / n;
     const color = s.free === false ? COLORS.collision : COLORS.sample;
     ctx.strokeStyle = color;
-    ctx.lineWidth = last ? 2.5 : 1.5;
-    const r = last ? 6 : 3.5;
+    const k = STYLE.scale;
+    ctx.lineWidth = (last ? 2.5 : 1.5) * k;
+    const r = (last ? 6 : 3.5) * k;
     ctx.beginPath();
     if (s.free === false) {
       ctx.moveTo(sx - r, sy - r); ctx.lineTo(sx + r, sy + r);
@@ -49,7 +55,7 @@ function paintSamples(ctx, cam, run) {
       ctx.arc(sx, sy, r, 0, 2 * Math.PI);
     }
     if (last) {
-      const L = 16;
+      const L = 16 * k;
       ctx.moveTo(sx, sy);
       ctx.lineTo(sx + L * Math.cos(s.pose[2]), sy - L * Math.sin(s.pose[2]));
     }
@@ -65,13 +71,7 @@ function paintFlashes(ctx, cam, run, robot, now) {
     const a = f.ev === run.lastEvent ? 1 : 1 - (now - f.t) / FLASH_MS;
     ctx.globalAlpha = Math.max(0, a);
     strokePath(ctx, cam, f.ev.path, COLORS.collision, 3);
-    const [sx, sy] = worldToScreen(cam, f.ev.where[0], f.ev.where[1]);
-    ctx.strokeStyle = COLORS.collision;
-    ctx.lineWidth = 3;
-    ctx.beginPath();
-    ctx.moveTo(sx - 7, sy - 7); ctx.lineTo(sx + 7, sy + 7);
-    ctx.moveTo(sx + 7, sy - 7); ctx.lineTo(sx - 7, sy + 7);
-    ctx.stroke();
+    cross(ctx, cam, f.ev.where, 7 * STYLE.scale, 3 * STYLE.scale);
     if (i === live.length - 1) {
       for (const pts of robotOutlines(robot, f.ev.where)) {
         ctx.beginPath();
@@ -80,8 +80,8 @@ function paintFlashes(ctx, cam, run, robot, now) {
           if (j) ctx.lineTo(px, py); else ctx.moveTo(px, py);
         });
         ctx.closePath();
-        ctx.setLineDash([4, 3]);
-        ctx.lineWidth = 1.5;
+        ctx.setLineDash([4 * STYLE.scale, 3 * STYLE.scale]);
+        ctx.lineWidth = 1.5 * STYLE.scale;
         ctx.stroke();
         ctx.setLineDash([]);
       }
@@ -90,16 +90,29 @@ function paintFlashes(ctx, cam, run, robot, now) {
   ctx.globalAlpha = 1;
 }
 
-function ring(ctx, cam, p, r, color) {
+/** An X of half-size `r` px at the world point `p`. */
+export function cross(ctx, cam, p, r, width) {
+  const [sx, sy] = worldToScreen(cam, p[0], p[1]);
+  ctx.strokeStyle = COLORS.collision;
+  ctx.lineWidth = width;
+  ctx.beginPath();
+  ctx.moveTo(sx - r, sy - r); ctx.lineTo(sx + r, sy + r);
+  ctx.moveTo(sx + r, sy - r); ctx.lineTo(sx - r, sy + r);
+  ctx.stroke();
+}
+
+function ring(ctx, cam, p, r0, color) {
+  const k = STYLE.scale;
+  const r = r0 * k;
   const [sx, sy] = worldToScreen(cam, p[0], p[1]);
   ctx.beginPath();
   ctx.arc(sx, sy, r, 0, 2 * Math.PI);
-  ctx.lineWidth = 3;
+  ctx.lineWidth = 3 * k;
   ctx.strokeStyle = color;
   ctx.stroke();
   ctx.beginPath();
-  ctx.arc(sx, sy, r + 4, 0, 2 * Math.PI);
-  ctx.lineWidth = 1;
+  ctx.arc(sx, sy, r + 4 * k, 0, 2 * Math.PI);
+  ctx.lineWidth = k;
   ctx.strokeStyle = "#000";
   ctx.stroke();
 }
@@ -109,7 +122,7 @@ function strokePath(ctx, cam, path, color, widthPx, cusps = null) {
   const fwd = new Path2D(), rev = new Path2D();
   tracePath(path, fwd, rev, cusps);
   toWorld(ctx, cam);
-  const px = 1 / cam.scale;
+  const px = STYLE.scale / cam.scale;
   ctx.lineWidth = widthPx * px;
   ctx.lineCap = "round";
   ctx.lineJoin = "round";
@@ -129,10 +142,10 @@ function paintSolution(ctx, cam, sol) {
   for (const [x, y] of cusps) {
     const [sx, sy] = worldToScreen(cam, x, y);
     ctx.beginPath();
-    ctx.arc(sx, sy, 6, 0, 2 * Math.PI);
+    ctx.arc(sx, sy, 6 * STYLE.scale, 0, 2 * Math.PI);
     ctx.fillStyle = COLORS.drive;
     ctx.fill();
-    ctx.lineWidth = 2;
+    ctx.lineWidth = 2 * STYLE.scale;
     ctx.strokeStyle = "#000";
     ctx.stroke();
   }
@@ -165,7 +178,7 @@ function paintChecks(ctx, cam, state) {
     }
   }
   ctx.globalAlpha = 1;
-  ctx.font = "12px system-ui, sans-serif";
+  ctx.font = font(12);
   ctx.fillStyle = "#000";
   const [sx, sy] = worldToScreen(cam, run.lastPath.end[0], run.lastPath.end[1]);
   ctx.textAlign = "left";

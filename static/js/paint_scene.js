@@ -2,9 +2,10 @@
 // being drawn, the start and goal robots with heading arrows, and the switchable overlays.
 
 import { worldToScreen } from "./camera.js";
-import { centroid, robotOutlines, trailerPlacement } from "./geometry.js";
+import { robotOutlines, trailerPlacement } from "./geometry.js";
 import { headingTip, hitchHandle } from "./handles.js";
-import { COLORS } from "./palette.js";
+import { interiorPoint, placeLabels } from "./labels.js";
+import { COLORS, font, STYLE } from "./palette.js";
 import { t } from "./strings.js";
 
 export const VERTEX_PX = 5;
@@ -32,7 +33,7 @@ function handle(ctx, cam, p, fill, r = VERTEX_PX) {
 export function paintScene(ctx, cam, state) {
   const sc = state.scenario;
   const problem = state.editProblem;
-  ctx.font = "bold 12px system-ui, sans-serif";
+  ctx.font = font(12, "bold");
   ctx.textAlign = "center";
   ctx.textBaseline = "middle";
   sc.obstacles.forEach((pts, i) => {
@@ -40,10 +41,10 @@ export function paintScene(ctx, cam, state) {
     const bad = problem && problem.index === i;
     ctx.fillStyle = bad ? COLORS.collision : COLORS.obstacle;
     ctx.fill();
-    ctx.lineWidth = i === state.selection ? 3 : 1;
+    ctx.lineWidth = (i === state.selection ? 3 : 1) * STYLE.scale;
     ctx.strokeStyle = i === state.selection ? COLORS.selected : COLORS.obstacleEdge;
     ctx.stroke();
-    const [cx, cy] = worldToScreen(cam, ...centroid(pts));
+    const [cx, cy] = worldToScreen(cam, ...interiorPoint(pts));
     ctx.fillStyle = "#fff";
     ctx.fillText(String(i), cx, cy);
   });
@@ -75,16 +76,17 @@ function arrow(ctx, cam, from, to, color, width = 2.5) {
   const [x0, y0] = worldToScreen(cam, from[0], from[1]);
   const [x1, y1] = worldToScreen(cam, to[0], to[1]);
   const a = Math.atan2(y1 - y0, x1 - x0);
+  const k = STYLE.scale;
   ctx.beginPath();
   ctx.moveTo(x0, y0);
   ctx.lineTo(x1, y1);
-  ctx.lineWidth = width;
+  ctx.lineWidth = width * k;
   ctx.strokeStyle = color;
   ctx.stroke();
   ctx.beginPath();
-  ctx.moveTo(x1 + 4 * Math.cos(a), y1 + 4 * Math.sin(a));
-  ctx.lineTo(x1 - 10 * Math.cos(a - 0.45), y1 - 10 * Math.sin(a - 0.45));
-  ctx.lineTo(x1 - 10 * Math.cos(a + 0.45), y1 - 10 * Math.sin(a + 0.45));
+  ctx.moveTo(x1 + 4 * k * Math.cos(a), y1 + 4 * k * Math.sin(a));
+  ctx.lineTo(x1 - 10 * k * Math.cos(a - 0.45), y1 - 10 * k * Math.sin(a - 0.45));
+  ctx.lineTo(x1 - 10 * k * Math.cos(a + 0.45), y1 - 10 * k * Math.sin(a + 0.45));
   ctx.closePath();
   ctx.fillStyle = color;
   ctx.fill();
@@ -97,7 +99,7 @@ export function paintRobot(ctx, cam, robot, pose, style) {
   if (robot.model === "trailer" && robot.trailer) {
     const t = trailerPlacement(pose, robot.trailer);
     polyPath(ctx, cam, [pose, t.hitch, t.axle], false);
-    ctx.lineWidth = 2;
+    ctx.lineWidth = 2 * STYLE.scale;
     ctx.strokeStyle = color;
     ctx.stroke();
     handle(ctx, cam, t.hitch, "#fff", 3);
@@ -108,7 +110,7 @@ export function paintRobot(ctx, cam, robot, pose, style) {
     ctx.fillStyle = color;
     ctx.fill();
     ctx.globalAlpha = 1;
-    ctx.lineWidth = style.bad ? 3 : 2;
+    ctx.lineWidth = (style.bad ? 3 : 2) * STYLE.scale;
     ctx.setLineDash(style.dashed ? [6, 4] : []);
     ctx.strokeStyle = color;
     ctx.stroke();
@@ -129,17 +131,43 @@ export function paintRobot(ctx, cam, robot, pose, style) {
 }
 
 function note(ctx, cam, pose, text, color) {
+  const k = STYLE.scale;
   const [sx, sy] = worldToScreen(cam, pose[0], pose[1]);
-  ctx.font = "bold 13px system-ui, sans-serif";
-  const w = ctx.measureText(text).width + 12;
+  ctx.font = font(13, "bold");
+  const w = ctx.measureText(text).width + 12 * k;
   const x = Math.min(Math.max(4, sx - w / 2), cam.width - w - 4);
-  const y = Math.max(4, sy - 44);
+  const y = Math.max(4, sy - 44 * k);
   ctx.fillStyle = color;
-  ctx.fillRect(x, y, w, 20);
+  ctx.fillRect(x, y, w, 20 * k);
   ctx.fillStyle = "#fff";
   ctx.textAlign = "left";
   ctx.textBaseline = "middle";
-  ctx.fillText(text, x + 6, y + 10);
+  ctx.fillText(text, x + 6 * k, y + 10 * k);
+}
+
+/** The boxes the last frame gave the start and goal labels (screen px), for tests. */
+export const lastLabels = [];
+
+/** "start" and "goal" under their robots, moved aside where they would overlap. */
+function paintPoseLabels(ctx, cam, sc) {
+  const k = STYLE.scale;
+  ctx.font = font(13, "bold");
+  const names = ["start", "goal"].map((w) => t(`label.${w}`, w));
+  const items = ["start", "goal"].map((w, i) => {
+    const [x, y] = worldToScreen(cam, sc[w][0], sc[w][1]);
+    return { x, y, w: ctx.measureText(names[i]).width + 4 * k, h: 15 * k };
+  });
+  ctx.fillStyle = "#000";
+  ctx.textAlign = "center";
+  ctx.textBaseline = "middle";
+  const boxes = placeLabels(items, 8 * k);
+  lastLabels.splice(0, lastLabels.length, ...boxes);
+  boxes.forEach((b, i) => {
+    ctx.lineWidth = 3 * k;
+    ctx.strokeStyle = "rgba(255, 255, 255, 0.85)";
+    ctx.strokeText(names[i], b.x + b.w / 2, b.y + b.h / 2);
+    ctx.fillText(names[i], b.x + b.w / 2, b.y + b.h / 2);
+  });
 }
 
 export function paintRobots(ctx, cam, state) {
@@ -152,18 +180,13 @@ export function paintRobots(ctx, cam, state) {
       color: which === "start" ? COLORS.start : COLORS.goal,
       bad: !free, handles: editable && state.tool === "select", alpha: state.drive ? 0.12 : 0.3,
     });
-    const [sx, sy] = worldToScreen(cam, sc[which][0], sc[which][1]);
-    ctx.font = "bold 13px system-ui, sans-serif";
-    ctx.fillStyle = "#000";
-    ctx.textAlign = "center";
-    ctx.textBaseline = "top";
-    ctx.fillText(t(`label.${which}`, which), sx, sy + 8);
     if (!free) note(ctx, cam, sc[which], `${which}: ${v[`${which}_reason`] || "in collision"}`, COLORS.collision);
   }
+  paintPoseLabels(ctx, cam, sc);
   if (state.drive) {
     const d = state.drive;
     paintRobot(ctx, cam, sc.robot, d.pose, {
-      color: d.direction < 0 ? COLORS.tree[1] : COLORS.start, alpha: 0.55, dashed: d.direction < 0,
+      color: d.direction < 0 ? COLORS.reverse : COLORS.start, alpha: 0.55, dashed: d.direction < 0,
       arrow: false,
     });
     const dir = d.direction < 0 ? d.pose[2] + Math.PI : d.pose[2];

@@ -1,5 +1,8 @@
 // Colours of the applet: the Okabe-Ito palette, safe for the common forms of colour blindness.
 // Meaning never rests on hue alone: reverse motion is dashed, collisions carry a cross and a note.
+// The goal tree takes the goal's reddish purple, far from the vermillion of rejected motions under
+// every common colour blindness (orange and vermillion merge for deuteranopes). STYLE.scale
+// multiplies line widths and label sizes (2 in presenter mode, for a projector).
 
 export const OKABE_ITO = Object.freeze({
   black: "#000000",
@@ -24,7 +27,7 @@ export const COLORS = Object.freeze({
   start: OKABE_ITO.green,
   goal: OKABE_ITO.purple,
   // trees: 0 start tree, 1 goal tree, 2 PRM roadmap
-  tree: [OKABE_ITO.blue, OKABE_ITO.orange, OKABE_ITO.sky],
+  tree: [OKABE_ITO.blue, OKABE_ITO.purple, OKABE_ITO.sky],
   collision: OKABE_ITO.vermillion,
   path: OKABE_ITO.black,
   pathHalo: "#ffffff",
@@ -34,6 +37,21 @@ export const COLORS = Object.freeze({
   bbox: OKABE_ITO.purple,
   checks: OKABE_ITO.blue,
   drive: OKABE_ITO.yellow,
+  reverse: OKABE_ITO.orange,  // the robot driving backwards
 });
 
 export const TREE_NAMES = ["start tree", "goal tree", "roadmap"];
+
+/** Drawing sizes: `scale` multiplies line widths and font sizes (set by presenter mode). */
+export const STYLE = { scale: 1 };
+
+/** A font of `px` CSS pixels at the current scale. */
+export function font(px, weight = "") {
+  return `${weight ? `${weight} ` : ""}${Math.round(px * STYLE.scale)}px system-ui, sans-serif`;
+}
+
+/** The legend's swatches take their colours from here, so the key and the canvas agree. */
+export function paintLegend(root) {
+  const sw = { tree0: COLORS.tree[0], tree1: COLORS.tree[1], tree2: COLORS.tree[2], rej: COLORS.collision };
+  for (const [k, c] of Object.entries(sw)) root.style.setProperty(`--sw-${k}`, c);
+}

@@ -70,7 +70,7 @@ export class Panels {
 
     this.renderStats(state, run);
     this.renderStatus(state, run);
-    this.renderMessage(state.message);
+    this.renderMessage(state.message, run);
     this.renderProblems(state);
   }
 
@@ -97,10 +97,15 @@ export class Panels {
     if (el.textContent !== text) el.textContent = text;
   }
 
-  renderMessage(msg) {
-    if (msg === this.lastMessage) return;
-    this.lastMessage = msg;
+  /** The toast; one that came with a run (its outcome) goes when an edit discards that run. */
+  renderMessage(msg, run) {
     const toast = this.$("#toast");
+    if (msg === this.lastMessage) {
+      if (this.messageRun && run !== this.messageRun && !toast.hidden) toast.hidden = true;
+      return;
+    }
+    this.lastMessage = msg;
+    this.messageRun = run ?? null;
     if (!msg) { toast.hidden = true; return; }
     toast.textContent = msg.text;
     toast.dataset.level = msg.level;

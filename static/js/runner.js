@@ -254,9 +254,11 @@ export class Runner {
     run.following = false;
     const r = run.result;
     const english = { solved: "path found", no_path: "no path", stopped: "stopped" }[r.status];
-    const words = english ? t(`msg.${r.status}`, english) : r.status;
+    const proven = r.status === "no_path" && r.reason?.startsWith("no path exists");  // the flood fill
+    const words = proven ? t("msg.no_path_exists", "no path exists") : english ? t(`msg.${r.status}`, english) : r.status;
     const len = r.stats?.path_length != null ? `: ${r.stats.path_length.toFixed(2)} m` : "";
-    const why = r.reason && r.reason !== words && lang() === "en" ? ` (${r.reason})` : "";
+    const reason = proven ? r.reason.slice("no path exists: ".length) : r.reason;
+    const why = reason && reason !== words && lang() === "en" ? ` (${reason})` : "";
     this.app.message(`${words}${len}${why}${unsent(run)}`, r.status === "solved" ? "success" : "info");
     this.store.set({ runState: "done" });
   }

@@ -2,7 +2,8 @@
 // state, never changes it; the edge layer is a cache brought up to date before each frame.
 
 import { visibleWorld, worldToScreen } from "./camera.js";
-import { COLORS } from "./palette.js";
+export { toScreen, toWorld } from "./camera.js";
+import { COLORS, font, STYLE } from "./palette.js";
 import { paintRun } from "./paint_run.js";
 import { paintScene, paintRobots, paintOverlays } from "./paint_scene.js";
 
@@ -74,13 +75,13 @@ export function paintBoundsAndGrid(ctx, cam, bounds) {
 
   // Labels on the major lines, outside the bottom and left edges of the bounds.
   ctx.fillStyle = COLORS.gridLabel;
-  ctx.font = "12px system-ui, sans-serif";
+  ctx.font = font(12);
   ctx.textAlign = "center";
   ctx.textBaseline = "top";
-  const labelStep = major * Math.max(1, Math.ceil(40 / (major * cam.scale)));
+  const labelStep = major * Math.max(1, Math.ceil((40 * STYLE.scale) / (major * cam.scale)));
   for (let x = Math.ceil(x0 / labelStep) * labelStep; x <= x1 + 1e-9; x += labelStep) {
     const [sx] = worldToScreen(cam, x, 0);
-    ctx.fillText(`${+x.toFixed(1)}`, sx, Math.min(sy1 + 4, cam.height - 14));
+    ctx.fillText(`${+x.toFixed(1)}`, sx, Math.min(sy1 + 4, cam.height - 14 * STYLE.scale));
   }
   ctx.textAlign = "right";
   ctx.textBaseline = "middle";
@@ -90,15 +91,4 @@ export function paintBoundsAndGrid(ctx, cam, bounds) {
   }
   ctx.textAlign = "left";
   ctx.fillText("m", Math.max(sx0 - 18, 4), Math.min(sy1 + 10, cam.height - 8));
-}
-
-/** Set the context to draw in world metres (lengths in pixels are then `px / camera.scale`). */
-export function toWorld(ctx, cam) {
-  const s = cam.scale * cam.dpr;
-  ctx.setTransform(s, 0, 0, -s, (cam.width / 2 - cam.cx * cam.scale) * cam.dpr,
-    (cam.height / 2 + cam.cy * cam.scale) * cam.dpr);
-}
-
-export function toScreen(ctx, cam) {
-  ctx.setTransform(cam.dpr, 0, 0, cam.dpr, 0, 0);
 }
