@@ -157,3 +157,21 @@ def test_the_server_budget_drops_the_least_recently_used_roadmap(make_app, talk,
         assert gone["type"] == "roadmap" and not gone["kept"] and "newer one" in gone["reason"]
         assert app.state.roadmaps.used <= 3_000_000
     assert app.state.roadmaps.used == 0  # closed connections hold no roadmap
+
+
+def test_a_roadmap_a_query_grows_past_the_cap_is_dropped(make_app, talk, walled_scene):
+    """Built within the cap, grown past it by a query whose goal is walled in: dropped."""
+    scene = {**walled_scene, "goal": [18, 18, 0]}  # the run's goal is outside the walls
+    params = {"samples": 40, "time_limit": 20.0, "max_nodes": 2000, "flood_fill": False}
+    s = setup(parse_scenario(scene), "prm", params, 1)
+    assert collect(run_setup(s)).solved
+    cap = len(s.planner.roadmap) + 5
+    with TestClient(make_app(roadmap_max_nodes=cap)) as c, c.websocket_connect("/ws/plan") as ws:
+        t = talk(ws)
+        assert built(t, scene, seed=1, params=params)[-1]["kept"]
+        t.send(type="query", start=[2, 2, 0], goal=[15, 15, 0])
+        msgs = t.until_type("roadmap")
+        assert next(m for m in msgs if m["type"] == "result")["stats"]["nodes"] > 5
+        assert not msgs[-1]["kept"] and f"more than the {cap}" in msgs[-1]["reason"]
+        t.send(type="query", **NEW)
+        assert t.recv()["code"] == 409
