@@ -15,6 +15,8 @@ from pathviz.web.catalog import example_infos, model_infos, planner_infos
 from pathviz.web.i18n import codes, cs_texts
 from pathviz.web.lessons import LESSONS
 
+from .plain_page import module_page
+
 pytestmark = pytest.mark.timeout(240)
 
 TEXT = """() => {
@@ -46,15 +48,7 @@ def english_on(page: Any) -> list[str]:
 
 @pytest.fixture(scope="module")
 def page(chromium: Any, live_server: str) -> Iterator[Any]:
-    ctx = chromium.new_context(viewport={"width": 1280, "height": 720})
-    ctx.set_default_timeout(20_000)
-    page = ctx.new_page()
-    errors: list[str] = []
-    page.on("pageerror", lambda e: errors.append(str(e)))
-    page.base = live_server
-    yield page
-    ctx.close()
-    assert not errors, errors
+    yield from module_page(chromium, live_server)
 
 
 def test_the_czech_applet_shows_the_servers_texts_in_czech(page):

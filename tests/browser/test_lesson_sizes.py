@@ -12,6 +12,7 @@ import pytest
 from pathviz.web.lessons import LESSONS
 
 from .conftest import RESULTS
+from .plain_page import module_page
 
 pytestmark = pytest.mark.timeout(300)
 
@@ -37,15 +38,7 @@ MEASURE = """() => {
 
 @pytest.fixture(scope="module")
 def page(chromium: Any, live_server: str) -> Iterator[Any]:
-    ctx = chromium.new_context(viewport={"width": 1280, "height": 720})
-    ctx.set_default_timeout(20_000)
-    page = ctx.new_page()
-    errors: list[str] = []
-    page.on("pageerror", lambda e: errors.append(str(e)))
-    page.base = live_server
-    yield page
-    ctx.close()
-    assert not errors, errors
+    yield from module_page(chromium, live_server)
 
 
 @pytest.mark.parametrize("size", list(SIZES))
