@@ -6,7 +6,7 @@ import { waypoints, waypointsCsv } from "./export_csv.js";
 import { sceneSvg } from "./export_svg.js";
 import { recordRun, videoType } from "./recorder.js";
 import { saveBlob } from "./storage.js";
-import { t } from "./strings.js";
+import { lang, t } from "./strings.js";
 
 /** `scene-planner-seedN.ext` (or `scene.ext` without a run), safe on every file system. */
 export function exportName(state, ext, suffix = "") {
@@ -79,8 +79,9 @@ export class Exporter {
     const rows = waypoints(sol.segments, step);
     const file = exportName(this.state, "csv", "-path");
     saveBlob(file, new Blob([waypointsCsv(rows)], { type: "text/csv" }));
-    this.app.message(t("msg.csv_saved", `${file}: ${rows.length} waypoints, at most ${step} m apart and at every segment end`,
-      { file, n: rows.length, step }), "success");
+    const shown = step.toLocaleString(lang());
+    this.app.message(t("msg.csv_saved", `${file}: ${rows.length} waypoints, at most ${shown} m apart and at every segment end`,
+      { file, n: rows.length, step: shown }), "success");
   }
 
   async video() {

@@ -7,7 +7,7 @@
 
 import { addObstacle } from "./scene.js";
 import { copyOffset, sidesProblem, snapPoint, translatePoints } from "./shapes.js";
-import { t } from "./strings.js";
+import { lang, t } from "./strings.js";
 import { gridStep } from "./view.js";
 
 export class Tools {
@@ -41,14 +41,20 @@ export class Tools {
 
   commands() {
     return {
-      toolRect: () => this.app.setTool("rect"),
-      toolNgon: () => this.app.setTool("ngon"),
+      toolRect: () => this.pick("rect"),
+      toolNgon: () => this.pick("ngon"),
       toggleSnap: () => { this.snap = !this.snap; this.sync(true); },
       duplicate: () => this.duplicate(),
       clearRun: () => this.clearRun(),
       undo: () => this.undo(),
       redo: () => this.redo(),
     };
+  }
+
+  /** Pick a drawing tool, unless a run is live (its tool buttons are disabled then too). */
+  pick(tool) {
+    const m = this.app.state.mode;
+    if (m !== "planning" && m !== "paused") this.app.setTool(tool);
   }
 
   readSides() {
@@ -135,7 +141,8 @@ export class Tools {
       if (b) {
         b.setAttribute("aria-pressed", String(this.snap));
         b.dataset.step = String(step);
-        b.textContent = t("snap", `Snap ${step} m`, { step });
+        const shown = step.toLocaleString(lang());  // 0.5 in English, 0,5 in Czech
+        b.textContent = t("snap", `Snap ${shown} m`, { step: shown });
       }
     }
     const live = st.mode === "planning" || st.mode === "paused";

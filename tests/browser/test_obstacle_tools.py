@@ -168,7 +168,12 @@ def test_the_tools_speak_czech(page_applet: Applet) -> None:
     expect(page.locator("[data-tool=ngon]")).to_have_attribute("title", re.compile("mnohoúhelník"))
     expect(page.locator("[data-command=duplicate]")).to_have_text("Duplikovat")
     expect(page.locator("[data-command=clearRun]")).to_have_text("Smazat běh")
-    expect(snap_button(a)).to_have_text(re.compile(r"^Mřížka \d+(\.\d+)? m$"))
+    expect(snap_button(a)).to_have_text("Mřížka 1 m")
+    box = page.locator("#scene").bounding_box()
+    page.mouse.move(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+    page.mouse.wheel(0, -400)  # zoomed in 2.2 times: the grid drawn, and the step, are 0.5 m
+    expect(snap_button(a)).to_have_text("Mřížka 0,5 m")
+    expect(snap_button(a)).to_have_attribute("data-step", "0.5")
     expect(page.locator("#export-button")).to_have_text("Exportovat ▾")
     expect(page.locator("[data-command=exportCsv]")).to_have_text("Cesta (body trasy v CSV)")
     page.locator("#scene").focus()
