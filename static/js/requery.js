@@ -64,9 +64,8 @@ export class Requery {
     this.stopped = 0; // queries the server reported stopped
   }
 
-  /** After a run ends: keep a PRM run's socket (true), so its roadmap can be queried. */
+  /** After a multi-query (PRM) run ends: keep its socket, so that its roadmap can be queried. */
   adopt(stream, run) {
-    if (run.meta.planner !== "prm") return false;
     this.forget();
     Object.assign(this, { stream, roadmapRun: run, scene: clone(run.meta.scenario) });
     if (run.roadmap) this.handle(run.roadmap); // it may have come with the result

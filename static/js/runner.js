@@ -249,7 +249,8 @@ export class Runner {
     const run = this.run;
     this.store.send("finish");
     // A PRM run's socket stays with the re-query (the server keeps its roadmap for it).
-    if (this.requery?.adopt(this.stream, run)) this.stream = new PlanStream();
+    const multi = this.planners.find((p) => p.name === run.meta.planner)?.multi_query;
+    if (multi && this.requery?.adopt(this.stream, run)) this.stream = new PlanStream();
     else this.stream.close();
     run.following = false;
     const r = run.result;

@@ -27,9 +27,9 @@ def events_of(messages, run):  # type: ignore[no-untyped-def]
     return [e for m in messages if m["type"] == "events" and m["run"] == run for e in m["events"]]
 
 
-def built(t, scene, seed=4, params=PARAMS):  # type: ignore[no-untyped-def]
+def built(t, scene, seed=4, params=PARAMS, planner="prm"):  # type: ignore[no-untyped-def]
     """Plan with PRM; the messages up to the ``roadmap`` message after the run."""
-    t.send(type="plan", scenario=scene, planner="prm", params=params, seed=seed)
+    t.send(type="plan", scenario=scene, planner=planner, params=params, seed=seed)
     return t.until_type("roadmap")
 
 
@@ -40,10 +40,11 @@ def strip(events):  # type: ignore[no-untyped-def]
     return events
 
 
-def test_a_query_searches_the_kept_roadmap_like_the_library_does(client, talk, maze):
+@pytest.mark.parametrize("planner", ["prm", "prm-star"])
+def test_a_query_searches_the_kept_roadmap_like_the_library_does(client, talk, maze, planner):
     with client.websocket_connect("/ws/plan") as ws:
         t = talk(ws)
-        got = built(t, maze)
+        got = built(t, maze, planner=planner)
         kept = got[-1]
         result = next(m for m in got if m["type"] == "result")
         assert kept["kept"] and kept["run"] == 1 and kept["nodes"] > 100 and kept["bytes"] > 0
@@ -52,6 +53,7 @@ def test_a_query_searches_the_kept_roadmap_like_the_library_does(client, talk, m
         t.send(type="query", **NEW)
         started = t.recv()
         assert started["type"] == "started" and started["run"] == 2
+        assert started["planner"] == planner and started["seed"] == 4
         assert started["query"]["built_by"] == 1 and started["query"]["goal"] == NEW["goal"]
         msgs = t.until_type("roadmap")
         assert msgs[-1]["kept"] and msgs[-1]["run"] == 2 and msgs[-1]["built_by"] == 1
@@ -63,7 +65,7 @@ def test_a_query_searches_the_kept_roadmap_like_the_library_does(client, talk, m
     links = [e for e in events if e["type"] in ("edge", "rejected") and e["tree"] in (0, 1)]
     assert links and all((e["a"] == -1) if e["tree"] == 0 else (e["b"] == -1) for e in links)
     # the same as running PRM with this seed in the library and then querying
-    s = setup(parse_scenario(maze), "prm", PARAMS, 4)
+    s = setup(parse_scenario(maze), planner, PARAMS, 4)
     collect(run_setup(s))
     assert strip(events) == strip([e.to_dict() for e in query(s, NEW["start"], NEW["goal"])])
 

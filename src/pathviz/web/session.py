@@ -15,6 +15,7 @@ from starlette.websockets import WebSocket, WebSocketState
 from pathviz.planners.prm import PRM
 from pathviz.problem import Termination
 from pathviz.query import query
+from pathviz.run import get_planner
 from pathviz.scenario import ScenarioError
 from pathviz.web.errors import INTERNAL
 from pathviz.web.gate import ComputeGate
@@ -151,7 +152,7 @@ class StreamSession:
             return
         self._start(msg, EventPump(job.scenario, job.planner, job.params, job.seed, slot,
                                    **self._pumping()),
-                    on_done=self._keep if job.planner == PRM.name else None)
+                    on_done=self._keep if issubclass(get_planner(job.planner), PRM) else None)
 
     def _pumping(self) -> dict[str, Any]:
         """The streaming settings of the next run's :class:`EventPump`."""
@@ -170,7 +171,7 @@ class StreamSession:
         self.run.start()
 
     async def _keep(self, run: StreamRun) -> None:
-        """A PRM run ended: keep its roadmap for queries (within the limits) and say so."""
+        """A PRM (or PRM*) run ended: keep its roadmap for queries (within the limits), say so."""
         s = run.pump.setup
         if run.overdue or s is None or not isinstance(s.planner, PRM):
             return
@@ -201,7 +202,7 @@ class StreamSession:
         except TooManyRuns as exc:
             await self.error(str(exc), 429)
             return
-        pump = EventPump(kept.setup.scenario, PRM.name, kept.prm.p, kept.seed, slot, term=term,
+        pump = EventPump(kept.setup.scenario, kept.prm.name, kept.prm.p, kept.seed, slot, term=term,
                          events=events, **self._pumping())
 
         async def done(run: StreamRun) -> None:
