@@ -7,6 +7,7 @@ import xml.etree.ElementTree as ET
 import pytest
 
 from pathviz.cli import main
+from pathviz.planners import PLANNERS
 
 
 def test_plan_prints_a_summary_and_exits_0(capsys):
@@ -149,3 +150,17 @@ def test_a_pathviz_database_is_still_accepted(tmp_path):
     old = _sqlite(tmp_path / "old.db", "CREATE TABLE scenarios (id TEXT PRIMARY KEY, "
                                        "body TEXT NOT NULL, created REAL NOT NULL)")
     assert ScenarioStore(old).count() == 0  # made by an earlier pathviz, before the id
+
+
+def test_cli_prints_each_description_under_its_planner(capsys):
+    """The paragraph after the summary line, wrapped; the words are the planner's own."""
+    assert main(["planners"]) == 0
+    out = capsys.readouterr().out
+    for name in ("rrt-star", "prm-star", "kpiece"):
+        block = out.split(f"\n{name}: ", 1)[1].split("\n    ", 1)[0]  # up to its first parameter
+        words = " ".join(line.strip() for line in block.splitlines()[1:])
+        assert words == PLANNERS[name].description
+    assert main(["planners", "--json"]) == 0
+    doc = {p["name"]: p for p in json.loads(capsys.readouterr().out)}
+    assert all(doc[n]["description"] == PLANNERS[n].description
+               for n in ("rrt-star", "prm-star", "kpiece"))

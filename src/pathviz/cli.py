@@ -6,6 +6,7 @@ import argparse
 import json
 import logging
 import sys
+import textwrap
 from pathlib import Path
 from typing import Any
 
@@ -95,6 +96,8 @@ def _planners(args: argparse.Namespace) -> int:
         return 0
     for cls in PLANNERS.values():
         _out(f"{cls.name}: {cls.summary}")
+        if cls.description:
+            _out(textwrap.fill(cls.description, 96, initial_indent="  ", subsequent_indent="  "))
         for p in cls.params:
             rng = f" [{p.low:g}..{p.high:g}]" if p.low is not None and p.high is not None else ""
             unit = f" {p.unit}" if p.unit else ""

@@ -49,11 +49,13 @@ class Planner(ABC):
 
     Subclasses declare ``name``, ``label``, ``summary``, ``params`` and implement ``solve``;
     iteration counting goes through ``self.iterations`` and budgets through :meth:`stop_reason`.
+    ``description`` is a paragraph for the student: what it does, when to use it, its parameters.
     """
 
     name: ClassVar[str]
     label: ClassVar[str]
     summary: ClassVar[str]
+    description: ClassVar[str] = ""
     params: ClassVar[tuple[Param, ...]] = COMMON_PARAMS
     multi_query: ClassVar[bool] = False
 
@@ -67,7 +69,8 @@ class Planner(ABC):
     @classmethod
     def describe(cls) -> dict[str, Any]:
         return {"name": cls.name, "label": cls.label, "summary": cls.summary,
-                "multi_query": cls.multi_query, "params": [p.to_dict() for p in cls.params]}
+                "description": cls.description, "multi_query": cls.multi_query,
+                "params": [p.to_dict() for p in cls.params]}
 
     def stop_reason(self, term: Termination) -> str | None:
         self.stop = term.reason(self.iterations, self.nodes)

@@ -86,6 +86,23 @@ class KPIECE(Planner):
     label = "KPIECE"
     summary = ("Grows a tree from grid cells over the robot's position, preferring frontier cells "
                "that are little explored: good in narrow, twisting corridors.")
+    description = (
+        "KPIECE (Kinodynamic Planning by Interior-Exterior Cell Exploration, Şucan and Kavraki "
+        "2008; OMPL's KPIECE1) grows one tree from the start and decides where to grow it with a "
+        "grid over a projection of the configuration space. The projection is the robot's "
+        "position: a pose (x, y, theta) maps to (x, y), heading and hitch angle left out, so the "
+        "cells are squares of cell_size metres of the workspace. A cell whose four side "
+        "neighbours all hold tree nodes is interior; the others are exterior, the frontier. Each "
+        "iteration picks the most important cell, from the frontier with probability "
+        "border_fraction; importance falls with how often the cell was picked, how many nodes "
+        "it holds and how many neighbours it has, and is higher for cells found later and nearer "
+        "the goal (a failed expansion halves it). A node of that cell, recent ones more likely, "
+        "is steered towards a pose within range of it; a colliding motion is kept up to the "
+        "collision if its free part is at least min_valid_path_fraction of it. Use it in narrow, "
+        "twisting corridors: the frontier cells inside keep being picked however few samples "
+        "fall there, where RRT's uniform samples rarely do. It does not optimise the path. "
+        "Parameters: range, goal_bias, cell_size (0: a twentieth of the bounds' longer side), "
+        "border_fraction, min_valid_path_fraction.")
     params = (RANGE,
               Param("goal_bias", float, 0.05, 0.0, 1.0,
                     "Probability of steering towards the goal instead of near the chosen node"),

@@ -32,6 +32,20 @@ class PRMStar(PRM):
     label = "PRM*"
     summary = ("PRM whose nodes join their k(n) ~ log n nearest, growing after the first path: "
                "the path keeps getting shorter (asymptotically optimal).")
+    description = (
+        "PRM* builds a roadmap as PRM does (random free poses, each joined by free local paths "
+        "to its nearest nodes, searched with A*), but the number of neighbours grows with the "
+        "roadmap: k(n) = rewire_factor * e(1 + 1/d) * log n for n nodes in a d-dimensional "
+        "configuration space. PRM's fixed k can miss the best path however many samples are "
+        "added; with k(n) growing like log n the shortest path in the roadmap converges to the "
+        "optimum (Karaman and Frazzoli 2011). After the first path the roadmap keeps growing for "
+        "improve_iterations more samples, searched again after each batch, and every cheaper "
+        "path is reported ('improved'). For cars that cannot reverse the roadmap is directed. "
+        "Use it when many queries share one scene or when the best path matters; the roadmap is "
+        "kept for further queries. Parameters: samples (poses added before the first search), "
+        "rewire_factor (more neighbours: more edges and checks, better paths), "
+        "improve_iterations (how long the roadmap keeps growing after the first path; 0 stops "
+        "there), max_edge (the longest local path tried as an edge).")
     params = (PRM.params[0],
               Param("rewire_factor", float, 1.1, 1.0, 10.0,
                     "Neighbours joined: this times e(1 + 1/d) log n (1 is the theory's bound)"),

@@ -43,6 +43,22 @@ class RRTStar(Planner):
     label = "RRT*"
     summary = ("RRT that gives each new node its cheapest neighbour as parent and rewires the "
                "neighbours through it: the path keeps getting shorter (asymptotically optimal).")
+    description = (
+        "RRT* grows one tree from the start as RRT does, but each new node looks at its k(n) "
+        "nearest nodes, k(n) = rewire_factor * e(1 + 1/d) * log n for n nodes in a "
+        "d-dimensional configuration space, and takes as its parent the one through which a free "
+        "motion reaches it most cheaply (choose parent). Then each of those neighbours that "
+        "would be cheaper through the new node is rewired to it: its old edge is replaced and "
+        "its whole subtree gets cheaper. With rewire_factor at least 1 the best path's cost "
+        "converges to the optimum as the tree grows (asymptotic optimality, Karaman and Frazzoli "
+        "2011). It is an anytime planner: it reports every cheaper path ('improved') and keeps "
+        "improving for improve_iterations iterations after the first path, or until the budget "
+        "ends. Use it when the path's quality matters more than the time to a first path; "
+        "RRT-Connect finds a feasible path sooner. Parameters: range (the longest motion added "
+        "in one step), goal_bias (how often it steers to the goal), rewire_factor (more "
+        "neighbours: better paths per node, more collision checks), improve_iterations (how "
+        "long it polishes the path; 0 stops at the first). Costs are the robot model's: the "
+        "length for cars, the length plus weighted turning for holonomic and diff-drive robots.")
     params = (RANGE,
               Param("goal_bias", float, 0.05, 0.0, 1.0,
                     "Probability of extending towards the goal instead of a sample"),

@@ -186,6 +186,7 @@ class PlannerInfo(BaseModel):
     name: str
     label: str
     summary: str
+    description: str = ""
     multi_query: bool = False
     params: list[ParamInfo]
 

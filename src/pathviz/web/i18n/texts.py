@@ -24,6 +24,7 @@ def planners(infos: list[PlannerInfo], lang: str) -> list[PlannerInfo]:
         return infos
     return [p.model_copy(update={
         "summary": text(p.summary, lang),
+        "description": text(p.description, lang),
         "params": [q.model_copy(update={"description": text(q.description, lang),
                                         "label": cs_texts.PARAM_LABELS.get(q.name, q.label)})
                    for q in p.params]}) for p in infos]
