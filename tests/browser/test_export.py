@@ -135,6 +135,28 @@ def test_csv_waypoints_run_from_start_to_goal(solved: Applet) -> None:
     assert len({r["segment"] for r in rows}) >= 2
 
 
+def test_svg_of_a_replay_shows_what_is_applied(solved: Applet) -> None:
+    """Scrubbed back half-way, the picture holds the nodes and edges applied so far, no path."""
+    a = solved
+    half = a.get("received") // 2
+    a.page.locator("#scrub").fill(str(half))
+    a.wait(f"p.applied === {half}")
+    applied = a.get("events")[:half]
+    nodes = sum(e["type"] == "node" for e in applied)
+    edges = sum((e["type"] == "node" and e["path"] is not None) or e["type"] == "edge"
+                for e in applied)
+    _, body = export(a, "exportSvg")
+    root = ElementTree.fromstring(body)
+    d = [p.get("d", "") for k in range(3)
+         for p in root.findall(f".//{SVG}g[@class='tree{k}']/{SVG}path")]
+    dots = sum(x.count("h0") for x in d)  # a node is a dot: "M x y h0"
+    assert dots == nodes == a.get("counts")["nodes"] > 0
+    assert sum(x.count("M") for x in d) - dots == edges  # an edge (forward only here): one M
+    assert (root.find(f".//{SVG}g[@id='path']") is None) == (not a.get("solved"))
+    a.page.keyboard.press("End")
+    a.wait("p.applied === p.received")
+
+
 def ebml_blocks(data: bytes) -> int:
     """Count the frames (SimpleBlock and BlockGroup elements) of a WebM file."""
     def vint(at: int) -> tuple[int, int, int]:
