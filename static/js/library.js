@@ -31,7 +31,7 @@ export class Library {
     select.replaceChildren(custom, ...this.examples.map((ex) => {
       const o = document.createElement("option");
       o.value = ex.name;
-      o.textContent = `${ex.name}${ex.solvable === false ? " (unsolvable)" : ""}`;
+      o.textContent = `${ex.name}${ex.solvable === false ? ` ${t("example.unsolvable", "(unsolvable)")}` : ""}`;
       o.title = ex.description ?? "";
       return o;
     }));

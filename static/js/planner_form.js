@@ -74,14 +74,14 @@ export class PlannerForm {
 
     const seedRow = document.createElement("div");
     seedRow.className = "row seed-row";
-    const seed = numberField({ name: "seed", type: "int", min: 0, max: MAX_SEED, description: "The same seed gives the same run" },
+    const seed = numberField({ name: "seed", type: "int", min: 0, max: MAX_SEED, label: t("input.seed", "Seed"), description: t("input.seed.title", "The same seed gives the same run") },
       settings.seed, (v) => this.h.seed(v), () => this.h.checked?.());
     const dice = document.createElement("button");
     dice.type = "button";
     dice.className = "dice";
     dice.textContent = "⚄";
-    dice.title = "New random seed";
-    dice.setAttribute("aria-label", "New random seed");
+    dice.title = t("input.dice", "New random seed");
+    dice.setAttribute("aria-label", dice.title);
     dice.addEventListener("click", () => this.h.seed(randomSeed()));
     seedRow.append(seed.el, dice);
     this.fields.seed = seed;

@@ -39,6 +39,13 @@ export function modelInfo(m) {
   };
 }
 
+/** A field's label and title in the page's language (strings.js keys input.<name>[.title]). */
+function fieldWords(name, label, description) {
+  const out = { label: tr(`input.${name}`, label) };
+  if (description) out.description = tr(`input.${name}.title`, description);
+  return out;
+}
+
 const DEFAULT_TRAILER = {
   hitch_offset: 1.0, hitch_length: 3.0, max_hitch_angle: 1.05,
   footprint: [[-1.0, -0.9], [2.0, -0.9], [2.0, 0.9], [-1.0, 0.9]],
@@ -79,7 +86,7 @@ export class RobotForm {
     const add = (name, field) => { this.fields[name] = field; this.el.appendChild(field.el); };
 
     const options = this.models.map((m) => ({
-      value: m.name, label: m.available ? m.label : `${m.label} (not available)`,
+      value: m.name, label: m.available ? m.label : tr("form.unavailable", "{model} (not available)", { model: m.label }),
       disabled: !m.available, title: m.summary,
     }));
     if (!this.models.some((m) => m.name === robot.model)) options.push({ value: robot.model, label: robot.model });
@@ -89,20 +96,20 @@ export class RobotForm {
     summary.textContent = info.summary;
     this.el.appendChild(summary);
 
-    const shapes = [{ value: "disc", label: "disc" }, { value: "box", label: "rectangle" }];
-    if (shape.shape === "custom") shapes.push({ value: "custom", label: "custom outline" });
+    const shapes = [{ value: "disc", label: tr("shape.disc", "disc") }, { value: "box", label: tr("shape.box", "rectangle") }];
+    if (shape.shape === "custom") shapes.push({ value: "custom", label: tr("shape.custom", "custom outline") });
     add("shape", selectField("shape", tr("form.footprint", "Footprint"), shapes, shape.shape, (v) => this.h.robot(this.withShape(sc.robot, v))));
     const fp = (patch) => this.h.robot({ ...this.current().robot, footprint: footprintFrom({ ...describeFootprint(this.current().robot.footprint), ...patch }) });
     if (shape.shape === "disc") {
-      add("radius", this.num({ name: "radius", type: "float", min: 0.05, max: 50, unit: "m", description: "Radius of the disc robot" }, shape.radius, (v) => fp({ radius: v })));
+      add("radius", this.num({ name: "radius", type: "float", min: 0.05, max: 50, unit: "m", ...fieldWords("radius", "Radius", "Radius of the disc robot") }, shape.radius, (v) => fp({ radius: v })));
     } else if (shape.shape === "box") {
-      add("length", this.num({ name: "length", type: "float", min: 0.1, max: 100, unit: "m", description: "Length of the robot" }, shape.length, (v) => fp({ length: v })));
-      add("width", this.num({ name: "width", type: "float", min: 0.1, max: 100, unit: "m", description: "Width of the robot" }, shape.width, (v) => fp({ width: v })));
-      add("rear", this.num({ name: "rear", label: "Rear overhang", type: "float", min: 0, max: 100, unit: "m", description: "Distance from the back of the robot to its reference point (the rear axle for cars)" }, shape.rear, (v) => fp({ rear: v })));
+      add("length", this.num({ name: "length", type: "float", min: 0.1, max: 100, unit: "m", ...fieldWords("length", "Length", "Length of the robot") }, shape.length, (v) => fp({ length: v })));
+      add("width", this.num({ name: "width", type: "float", min: 0.1, max: 100, unit: "m", ...fieldWords("width", "Width", "Width of the robot") }, shape.width, (v) => fp({ width: v })));
+      add("rear", this.num({ name: "rear", type: "float", min: 0, max: 100, unit: "m", ...fieldWords("rear", "Rear overhang", "Distance from the back of the robot to its reference point (the rear axle for cars)") }, shape.rear, (v) => fp({ rear: v })));
     }
     if (info.turning) {
       const t = info.turning;
-      add("turning_radius", this.num({ name: "turning_radius", type: "float", min: t.min, max: t.max, exclusiveMin: t.exclusiveMin, unit: "m", description: "Minimum turning radius of the rear-axle centre" },
+      add("turning_radius", this.num({ name: "turning_radius", type: "float", min: t.min, max: t.max, exclusiveMin: t.exclusiveMin, unit: "m", ...fieldWords("turning_radius", "Turning radius", "Minimum turning radius of the rear-axle centre") },
         robot.turning_radius ?? t.default, (v) => this.h.robot({ ...this.current().robot, turning_radius: v })));
     }
     if (robot.model === "trailer" && robot.trailer) this.buildTrailer(add, info.trailer ?? {});
@@ -117,14 +124,14 @@ export class RobotForm {
       this.h.robot({ ...r, trailer: { ...r.trailer, ...patch } });
     };
     const tshape = () => describeFootprint(this.current().robot.trailer.footprint);
-    add("hitch_offset", this.num({ name: "hitch_offset", type: "float", ...lim("hitch_offset", [0, 100]), unit: "m", description: "Hitch point behind the car's rear axle" }, 0, (v) => set({ hitch_offset: v })));
-    add("hitch_length", this.num({ name: "hitch_length", type: "float", ...lim("hitch_length", [0.1, 100]), unit: "m", description: "Hitch point to trailer axle" }, 0, (v) => set({ hitch_length: v })));
-    add("max_hitch_angle", this.num({ name: "max_hitch_angle", type: "float", min: 1 / DEG, max: Math.min(89 / DEG, ranges.max_hitch_angle?.max ?? 1.5), unit: "°", scale: DEG, description: "Jack-knife limit of the hitch angle" }, 0, (v) => set({ max_hitch_angle: v })));
-    add("trailer_length", this.num({ name: "trailer_length", label: "Trailer length", type: "float", min: 0.1, max: 100, unit: "m" }, 0, (v) => {
+    add("hitch_offset", this.num({ name: "hitch_offset", type: "float", ...lim("hitch_offset", [0, 100]), unit: "m", ...fieldWords("hitch_offset", "Hitch offset", "Hitch point behind the car's rear axle") }, 0, (v) => set({ hitch_offset: v })));
+    add("hitch_length", this.num({ name: "hitch_length", type: "float", ...lim("hitch_length", [0.1, 100]), unit: "m", ...fieldWords("hitch_length", "Hitch length", "Hitch point to trailer axle") }, 0, (v) => set({ hitch_length: v })));
+    add("max_hitch_angle", this.num({ name: "max_hitch_angle", type: "float", min: 1 / DEG, max: Math.min(89 / DEG, ranges.max_hitch_angle?.max ?? 1.5), unit: "°", scale: DEG, ...fieldWords("max_hitch_angle", "Max hitch angle", "Jack-knife limit of the hitch angle") }, 0, (v) => set({ max_hitch_angle: v })));
+    add("trailer_length", this.num({ name: "trailer_length", type: "float", min: 0.1, max: 100, unit: "m", ...fieldWords("trailer_length", "Trailer length") }, 0, (v) => {
       const s = tshape();
       set({ footprint: boxFootprint(v, s.width ?? 1.8, s.rear ?? 1) });
     }));
-    add("trailer_width", this.num({ name: "trailer_width", label: "Trailer width", type: "float", min: 0.1, max: 100, unit: "m" }, 0, (v) => {
+    add("trailer_width", this.num({ name: "trailer_width", type: "float", min: 0.1, max: 100, unit: "m", ...fieldWords("trailer_width", "Trailer width") }, 0, (v) => {
       const s = tshape();
       set({ footprint: boxFootprint(s.length ?? 3, v, s.rear ?? 1) });
     }));
@@ -155,10 +162,10 @@ export class RobotForm {
       };
       mk("x", 0, { label: "x", unit: "m" });
       mk("y", 1, { label: "y", unit: "m" });
-      mk("theta", 2, { label: "heading", unit: "°", scale: DEG });
+      mk("theta", 2, { label: tr("input.heading", "heading"), unit: "°", scale: DEG });
       if (dim > 3) {
         const lim = sc.robot.trailer?.max_hitch_angle ?? 1.5;
-        mk("hitch", 3, { label: "hitch", unit: "°", scale: DEG, min: -lim, max: lim, description: "Hitch angle: car heading minus trailer heading" });
+        mk("hitch", 3, { unit: "°", scale: DEG, min: -lim, max: lim, ...fieldWords("hitch", "hitch", "Hitch angle: car heading minus trailer heading") });
       }
     }
     group(tr("form.bounds", "Bounds"));
