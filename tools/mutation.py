@@ -35,6 +35,7 @@ import hashlib
 import json
 import os
 import random
+import resource
 import shutil
 import sqlite3
 import subprocess
@@ -80,7 +81,11 @@ def cmd_pytest(args: argparse.Namespace) -> int:
         cmd = [sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider",
                "--hypothesis-seed=0", "-W", "ignore::DeprecationWarning",
                *group.get("pytest-args", []), *group_tests(tree, group)]
-        return subprocess.call(cmd, stdout=sys.stdout, stderr=sys.stderr)
+        # A mutant can loop while it allocates (a backtrace that never reaches the root grew
+        # to 10 GB in minutes): cap the address space, a MemoryError then fails the tests.
+        cap = int(cfg.get("memory-gb", 4) * 2**30)
+        return subprocess.call(cmd, stdout=sys.stdout, stderr=sys.stderr, preexec_fn=lambda:
+                               resource.setrlimit(resource.RLIMIT_AS, (cap, cap)))
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
 
@@ -195,7 +200,7 @@ def prepare_work(tree: Path, work: Path, cfg: dict[str, Any]) -> None:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    os.nice(19)
+    os.nice(max(0, args.nice - os.nice(0)))
     tree, work = Path(args.tree), Path(args.work)
     cfg = config(tree)
     prepare_work(tree, work, cfg)
@@ -258,7 +263,7 @@ def check_sources(tree: Path, name: str, meta: dict[str, Any], group: dict[str, 
 
 def cmd_rerun(args: argparse.Namespace) -> int:
     """Run the surviving mutants of a group again (after tests were added)."""
-    os.nice(19)
+    os.nice(max(0, args.nice - os.nice(0)))
     tree, work = Path(args.tree), Path(args.work)
     cfg = config(tree)
     for name in args.groups:
@@ -296,6 +301,9 @@ def main() -> int:
         p = sub.add_parser(name)
         p.add_argument("--tree", default=str(TREE), help="the repository copy to mutate")
         p.add_argument("--work", default=str(WORK), help="where the sessions are kept")
+        if name in ("run", "rerun"):
+            p.add_argument("--nice", type=int, default=19,
+                           help="priority to run at (19 lowest; 10 to share fairly when busy)")
         if name == "pytest":
             p.add_argument("group")
         else:
