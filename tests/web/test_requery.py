@@ -177,3 +177,18 @@ def test_a_roadmap_a_query_grows_past_the_cap_is_dropped(make_app, talk, walled_
         assert not msgs[-1]["kept"] and f"more than the {cap}" in msgs[-1]["reason"]
         t.send(type="query", **NEW)
         assert t.recv()["code"] == 409
+
+
+def test_refusals_and_reasons_come_in_the_sockets_language(make_app, talk, maze):
+    with TestClient(make_app(roadmap_max_nodes=50)) as c, \
+            c.websocket_connect("/ws/plan?lang=cs") as ws:
+        t = talk(ws)
+        t.send(type="query", **NEW)
+        err = t.recv()
+        assert err["code"] == 409 and err["message"] == (
+            "žádná cestovní mapa k dotazu (na tomto spojení zatím PRM neběželo): "
+            "nejdřív spusťte PRM")
+        kept = built(t, maze)[-1]
+        assert not kept["kept"] and kept["reason"].startswith("počet uzlů cestovní mapy (")
+        t.send(type="query", start=[3, 36], goal=NEW["goal"])
+        assert t.recv()["loc"] == ["start"]

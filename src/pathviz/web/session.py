@@ -176,7 +176,7 @@ class StreamSession:
         if run.overdue or s is None or not isinstance(s.planner, PRM):
             return
         stats = dict((run.finished or {}).get("stats") or {})
-        await self.send(self.roadmaps.keep(Kept(run.k, s, run.seed, stats)))
+        await self.send(self._told(self.roadmaps.keep(Kept(run.k, s, run.seed, stats))))
 
     async def _query(self, msg: QueryMessage) -> None:
         if self.run is not None and not self.run.done:
@@ -209,15 +209,21 @@ class StreamSession:
             if run.overdue:  # its thread may still use the roadmap
                 self.roadmaps.drop("a query on it did not stop in time")
             elif self.roadmaps.kept is kept:
-                await self.send({**self.roadmaps.refresh(), "run": run.k})
+                await self.send(self._told({**self.roadmaps.refresh(), "run": run.k}))
 
         self._start(msg, pump, {"query": {"start": msg.start, "goal": msg.goal,
                                           **kept.describe()}}, done)
 
+    def _told(self, msg: dict[str, Any]) -> dict[str, Any]:
+        """A ``roadmap`` message with its reason in the socket's language."""
+        if "reason" in msg:
+            msg["reason"] = translate(msg["reason"], lang_of(self.ws))
+        return msg
+
     def _notify(self, msg: dict[str, Any]) -> None:
         """Tell the client (later, from the event loop) that its roadmap went."""
         if self.connected:
-            task = asyncio.ensure_future(self.send({**msg, "run": self.runs}))
+            task = asyncio.ensure_future(self.send(self._told({**msg, "run": self.runs})))
             self.notes.add(task)
             task.add_done_callback(self.notes.discard)
 

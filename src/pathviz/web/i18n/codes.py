@@ -115,6 +115,19 @@ ERRORS: dict[str, str] = {
     "runs.client": "too many runs from this client (at most {n} at once)",
     "run.overdue": "the run did not finish within {seconds} s: the server is busy, try again",
     "internal": "internal error (the server logged it); try again or report the request",
+    # PRM re-query (web/roadmaps.py, web/session.py)
+    "roadmap.none": "no roadmap to query ({reason}): run PRM first",
+    "roadmap.first": "no PRM run on this connection yet",
+    "roadmap.replaced": "a new plan on this connection replaced it",
+    "roadmap.closed": "the connection closed",
+    "roadmap.idle": "not queried for {seconds} s",
+    "roadmap.empty": "the run built no roadmap",
+    "roadmap.nodes": "the roadmap has {n} nodes, more than the {m} the server keeps",
+    "roadmap.bytes": "the roadmap needs about {n} bytes, more than the {m} the server keeps per "
+                     "connection",
+    "roadmap.evicted": "the server's memory for kept roadmaps was needed for a newer one",
+    "roadmap.overdue": "a query on it did not stop in time",
+    "pose.values": "a pose of the {model} robot has {n} numbers, not {m}",
     # a reason about a field inside a message (``speed: must be ...``): last, it matches much
     "at.field": "{where}: {reason}",
 }

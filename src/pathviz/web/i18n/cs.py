@@ -98,6 +98,19 @@ ERRORS: dict[str, str] = {
     "run.overdue": "běh neskončil do {seconds} s: server je vytížený, zkuste to znovu",
     "internal": "vnitřní chyba serveru (je zapsaná v jeho protokolu); zkuste to znovu, nebo "
                 "požadavek nahlaste",
+    "roadmap.none": "žádná cestovní mapa k dotazu ({reason}): nejdřív spusťte PRM",
+    "roadmap.first": "na tomto spojení zatím PRM neběželo",
+    "roadmap.replaced": "nahradil ji nový plán na tomto spojení",
+    "roadmap.closed": "spojení se ukončilo",
+    "roadmap.idle": "{seconds} s bez dotazu",
+    "roadmap.empty": "běh žádnou cestovní mapu nepostavil",
+    "roadmap.nodes": "počet uzlů cestovní mapy ({n}) je větší, než kolik jich server uchovává "
+                     "({m})",
+    "roadmap.bytes": "cestovní mapa potřebuje asi {n} B, víc, než kolik server uchovává pro jedno "
+                     "spojení ({m} B)",
+    "roadmap.evicted": "paměť serveru pro uchované cestovní mapy potřebovala novější mapa",
+    "roadmap.overdue": "dotaz na ni se včas nezastavil",
+    "pose.values": "počet čísel v konfiguraci robota {model}: má být {n}, ne {m}",
     "at.field": "{where}: {reason}",
 }
 
