@@ -5,6 +5,7 @@
 // error) so that styles and tests can see where it is.
 
 import { fitBounds, makeCamera, resize, screenToWorld } from "../camera.js";
+import { STYLE } from "../palette.js";
 import { t } from "./i18n.js";
 
 const BUTTONS = {
@@ -134,14 +135,14 @@ export class DemoShell {
    * scene's bounds fill the width.
    */
   heightFor(width) {
-    const rem = parseFloat(getComputedStyle(document.documentElement).fontSize) || BASE_FONT_PX;
-    const base = Math.round(this.options.height * Math.max(1, rem / BASE_FONT_PX));
+    const base = Math.round(this.options.height * fontScale());
     const [x0, y0, x1, y1] = this.options.bounds;
     const fill = 2 * MARGIN_PX + (width - 2 * MARGIN_PX) * (y1 - y0) / Math.max(1e-9, x1 - x0);
     return Math.max(base, Math.min(Math.round(fill), Math.round(0.55 * window.innerHeight)));
   }
 
   layout() {
+    STYLE.scale = fontScale(); // the applet's painters: lines and labels as large as the text
     const width = Math.max(200, Math.round(this.stage.clientWidth || 600));
     const height = this.heightFor(width);
     const dpr = window.devicePixelRatio || 1;
@@ -187,6 +188,12 @@ export class DemoShell {
     if (again) this.invalidate();
     else this.last = 0;
   }
+}
+
+/** How much larger than the base the page's root font is (1 but on a projector). */
+function fontScale() {
+  const rem = parseFloat(getComputedStyle(document.documentElement).fontSize) || BASE_FONT_PX;
+  return Math.max(1, rem / BASE_FONT_PX);
 }
 
 export function el(tag, className = "") {
