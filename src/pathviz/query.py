@@ -17,7 +17,7 @@ import numpy as np
 from pathviz.events import Event, Finished, SolutionFound, Stats, Status
 from pathviz.planners.prm import PRM
 from pathviz.problem import Problem, Termination
-from pathviz.run import Setup, _check_pose, _computing, _solution
+from pathviz.run import NOT_A_PROOF, Setup, _check_pose, _computing, _solution
 
 __all__ = ["query", "roadmap_size"]
 
@@ -66,7 +66,8 @@ def _events(s: Setup, prm: PRM, links: bool) -> Iterator[Event]:
     elif s.term.cancel.is_set():
         yield Finished(Status.STOPPED, stats, prm.stop or "stopped by request")
     else:
-        yield Finished(Status.NO_PATH, stats, f"no path found: {prm.stop or 'search exhausted'}")
+        yield Finished(Status.NO_PATH, stats, f"no path found: {prm.stop or 'search exhausted'}; "
+                       + NOT_A_PROOF)
 
 
 def roadmap_size(prm: PRM) -> tuple[int, int]:
