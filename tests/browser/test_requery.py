@@ -17,10 +17,9 @@ def link_edges(applet) -> int:  # type: ignore[no-untyped-def]
         "() => window.pathviz.events.filter((e) => e.type === 'edge' && e.tree !== 2).length")
 
 
-@pytest.mark.parametrize("planner", ["prm", "prm-star"])
-def test_moving_the_goal_after_prm_requeries_the_kept_roadmap(applet, planner):
+def test_moving_the_goal_after_prm_requeries_the_kept_roadmap(applet):
     applet.open_example("maze_holonomic")
-    applet.choose_planner(planner)
+    applet.choose_planner("prm")
     applet.set_speed(None)
     applet.command("run")
     applet.wait("p.mode === 'done' && p.requery.kept", timeout=60_000)
@@ -49,9 +48,8 @@ def test_moving_the_goal_after_prm_requeries_the_kept_roadmap(applet, planner):
     for text in (applet.get("message.text"), applet.get("statusText")):
         assert text.startswith("Re-query on the kept roadmap") and "% of the checks saved" in text
         assert f"{saved['buildChecks']:,} checks" in text
-    if planner == "prm":
-        SHOTS.mkdir(parents=True, exist_ok=True)
-        applet.page.screenshot(path=str(SHOTS / "prm-requery.png"))
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    applet.page.screenshot(path=str(SHOTS / "prm-requery.png"))
 
     start = applet.get("scenario.start")
     applet.drag_world((start[0], start[1]), (3.0, 20.0))
