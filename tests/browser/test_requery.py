@@ -51,6 +51,12 @@ def test_moving_the_goal_after_prm_requeries_the_kept_roadmap(applet):
     SHOTS.mkdir(parents=True, exist_ok=True)
     applet.page.screenshot(path=str(SHOTS / "prm-requery.png"))
 
+    field = applet.page.locator("#robot-form input[name=goal_y]")  # by keyboard too
+    field.fill("22")
+    field.press("Tab")
+    applet.wait("!p.requery.busy && p.requery.goal[1] === 22 && p.requery.saved.status === 'solved'"
+                " && p.mode === 'done'")
+
     start = applet.get("scenario.start")
     applet.drag_world((start[0], start[1]), (3.0, 20.0))
     applet.wait("p.requery.saved !== null && !p.requery.busy && p.scenario.start[1] > 19 && "
