@@ -34,7 +34,8 @@ def english_server_texts() -> list[str]:
     error reason (the parts between its values, when long enough to mean something)."""
     out = [m.description for m in model_infos()] + [e.description for e in example_infos()]
     for p in planner_infos():
-        out += [p.summary, *(q.description for q in p.params)]
+        out += [p.summary, *([p.description] if p.description else []),
+                *(q.description for q in p.params)]
     for template in codes.ERRORS.values():
         out += [part.strip() for part in re.split(r"\{\w+\}", template)
                 if len(part.strip()) >= 14 and " " in part.strip()]

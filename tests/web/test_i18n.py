@@ -62,7 +62,8 @@ def test_nested_and_unknown_reasons():
 def _descriptions() -> list[str]:
     out = [m.description for m in model_infos()] + [e.description for e in example_infos()]
     for p in planner_infos():
-        out += [p.summary, *(q.description for q in p.params)]
+        out += [p.summary, *([p.description] if p.description else []),
+                *(q.description for q in p.params)]
     return out
 
 
