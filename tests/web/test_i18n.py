@@ -150,3 +150,11 @@ def test_websocket_errors_in_the_sockets_language(client):
         msg = ws.receive_json()
         assert msg["message"] == "no run to pause: send a plan first"
         assert msg["message_type"] == "ws.no_run"
+
+
+def test_the_host_guard_refuses_in_the_asked_language(client):
+    r = client.get("/api/models", headers={"host": "evil.example", "accept-language": "cs"})
+    assert r.status_code == 400 and r.headers["content-language"] == "cs"
+    [item] = r.json()["detail"]
+    assert item["loc"] == ["header", "host"] and item["type"] == "guard.host"
+    assert item["msg"].startswith("jméno serveru 'evil.example' tu není povolené")

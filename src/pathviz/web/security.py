@@ -39,8 +39,11 @@ from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
 from starlette.datastructures import Headers, MutableHeaders
+from starlette.requests import HTTPConnection
 from starlette.responses import JSONResponse
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
+
+from pathviz.web.i18n import lang_of, localize
 
 if TYPE_CHECKING:
     from pathviz.web.settings import Settings
@@ -102,7 +105,9 @@ async def _refuse(scope: Scope, receive: Receive, send: Send, status: int, loc: 
         if "websocket.http.response" not in scope.get("extensions", {}):
             await send({"type": "websocket.close", "code": 1008, "reason": msg[:120]})
             return
-    await JSONResponse({"detail": [{"loc": loc, "msg": msg}]}, status)(scope, receive, send)
+    lang = lang_of(HTTPConnection(scope))
+    await JSONResponse({"detail": localize([{"loc": loc, "msg": msg}], lang)}, status,
+                       headers={"Content-Language": lang})(scope, receive, send)
 
 
 class SecurityHeaders:

@@ -114,6 +114,10 @@ ERRORS: dict[str, str] = {
     "runs.server": "too many runs on this server (at most {n} at once)",
     "runs.client": "too many runs from this client (at most {n} at once)",
     "run.overdue": "the run did not finish within {seconds} s: the server is busy, try again",
+    "guard.no_host": "the Host header is missing",
+    "guard.host": "host {host} is not allowed here: add it to PATHVIZ_ALLOWED_HOSTS",
+    "guard.origin": "origin {origin} may not open WebSockets here: add it to "
+                    "PATHVIZ_ALLOWED_ORIGINS",
     "internal": "internal error (the server logged it); try again or report the request",
     # PRM re-query (web/roadmaps.py, web/session.py)
     "roadmap.none": "no roadmap to query ({reason}): run PRM first",

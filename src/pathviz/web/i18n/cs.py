@@ -96,6 +96,10 @@ ERRORS: dict[str, str] = {
     "runs.server": "na serveru běží příliš mnoho plánování (nejvýše {n} najednou)",
     "runs.client": "z tohoto počítače běží příliš mnoho plánování (nejvýše {n} najednou)",
     "run.overdue": "běh neskončil do {seconds} s: server je vytížený, zkuste to znovu",
+    "guard.no_host": "chybí hlavička Host",
+    "guard.host": "jméno serveru {host} tu není povolené: přidejte ho do PATHVIZ_ALLOWED_HOSTS",
+    "guard.origin": "stránky z {origin} tu nesmějí otevírat WebSockety: přidejte je do "
+                    "PATHVIZ_ALLOWED_ORIGINS",
     "internal": "vnitřní chyba serveru (je zapsaná v jeho protokolu); zkuste to znovu, nebo "
                 "požadavek nahlaste",
     "roadmap.none": "žádná cestovní mapa k dotazu ({reason}): nejdřív spusťte PRM",
