@@ -212,11 +212,19 @@ def cmd_run(args: argparse.Namespace) -> int:
         else:
             shutil.rmtree(d, ignore_errors=True)
             d.mkdir(parents=True)
-        base = baseline(tree, work, name)
-        timeout = max(cfg["timeout-min"], cfg["timeout-factor"] * base)
+        db, meta_path = d / "session.sqlite", d / "meta.json"
+        if meta_path.exists():  # resuming: the session's timeout, no second baseline
+            check_imports(tree)
+            old = json.loads(meta_path.read_text())
+            base, timeout = float(old["baseline_s"]), float(old["timeout_s"])
+        else:
+            base = baseline(tree, work, name)
+            timeout = max(cfg["timeout-min"], cfg["timeout-factor"] * base)
         conf = write_config(tree, work, name, cfg, timeout)
-        db = d / "session.sqlite"
-        meta_path = d / "meta.json"
+        if db.exists():
+            con = sqlite3.connect(db)
+            unpark(d, con)
+            con.close()
         if not meta_path.exists():
             db.unlink(missing_ok=True)
             if cosmic("init", str(conf), str(db), cwd=tree) != 0:
@@ -261,6 +269,16 @@ def check_sources(tree: Path, name: str, meta: dict[str, Any], group: dict[str, 
                  "mutants no longer apply (run with --fresh)")
 
 
+def unpark(d: Path, con: sqlite3.Connection) -> None:
+    """Make the mutants a ``rerun`` set aside pending again (also after a rerun was killed)."""
+    if (d / "parked.json").exists():
+        parked = json.loads((d / "parked.json").read_text())
+        con.executemany("delete from work_results where job_id = ? and worker_outcome = 'SKIPPED'",
+                        [tuple(j) for j in parked])
+        con.commit()
+        (d / "parked.json").unlink()
+
+
 def cmd_rerun(args: argparse.Namespace) -> int:
     """Run the surviving mutants of a group again (after tests were added)."""
     os.nice(max(0, args.nice - os.nice(0)))
@@ -281,13 +299,22 @@ def cmd_rerun(args: argparse.Namespace) -> int:
             history.setdefault(job, []).append("SURVIVED")
         (d / "history.json").write_text(json.dumps(history, indent=1))
         con.executemany("delete from work_results where job_id = ?", [(j,) for j in survivors])
+        # mutants not yet run stay for `run` (which resumes): parked while the survivors run
+        parked = [(r["job"],) for r in results(work, name, tree) if r["state"] == "pending"
+                  and r["job"] not in survivors]
+        (d / "parked.json").write_text(json.dumps(parked))
+        con.executemany("insert into work_results (worker_outcome, job_id) values ('SKIPPED', ?)",
+                        parked)
         con.commit()
-        con.close()
         say(f"{name}: {len(survivors)} survivors run again")
         prepare_work(tree, work, cfg)
         conf = write_config(tree, work, name, cfg, float(meta["timeout_s"]))  # the session's
         t0 = time.perf_counter()
-        cosmic("exec", str(conf), str(db), cwd=tree, restore=cfg["groups"][name]["paths"])
+        try:
+            cosmic("exec", str(conf), str(db), cwd=tree, restore=cfg["groups"][name]["paths"])
+        finally:
+            unpark(d, con)
+            con.close()
         meta["rerun_s"] = round(meta.get("rerun_s", 0.0) + time.perf_counter() - t0, 1)
         (d / "meta.json").write_text(json.dumps(meta, indent=1))
         print_group(work, name, tree)

@@ -15,6 +15,10 @@ EQUIVALENT: dict[tuple[str, int, int, str, str], str] = {
     ("src/pathviz/collision.py", 293, 35, "core/NumberReplacer",
      "polys = [shapely.Polygon(o[0]) for o in self.place(poses[i : i + 1])]"):
         "the outlines of a one-pose batch have one row: o[-1] is o[0]",
+    ("src/pathviz/_collide.py", 38, 12, "core/ReplaceComparisonOperator_Gt_GtE",
+     "if left > 0.0:"):
+        "with left == 0, det = -right exactly and the first branch returns its sign too (right"
+        " <= 0 directly; right > 0 as -1 since -det = right exceeds the error bound)",
     ("src/pathviz/_collide.py", 44, 61, "core/NumberReplacer",
      "return 1 if det > 0.0 else (-1 if det < 0.0 else 0)"):
         "with left < 0 <= right, det = left - right < 0: the final 0 is unreachable",
@@ -48,6 +52,10 @@ EQUIVALENT: dict[tuple[str, int, int, str, str], str] = {
     ("src/pathviz/steering/_rs_words.py", 336, 0, "core/RemoveDecorator", "@jit"):
         "rs_batch is called from Python only (run_batch): uncompiled it calls the compiled"
         " rs_solve per goal and gives the same lengths, slower (benchmarks/bench_steering.py)",
+    ("src/pathviz/steering/_rs_words.py", 290, 59, "core/NumberReplacer",
+     "xbf * (2.0 - cu) - yb * sq, zn, 1.0, 1.0, -pf, c, -sf, 1.0, -2.0 * u,"):
+        "ts = 2 for word 5 only halves the tolerance of its first arc's sign tests: the word is"
+        " dropped when that arc is within 1e-12 rad of 0, where C C | C (words 2, 3) is as long",
     ("src/pathviz/steering/_rs_words.py", 318, 15, "core/ReplaceUnaryOperator_USub_Invert",
      "st = (low, -1, 0.0, 0.0, 0.0)"):
         "the stand-in's code is only read by `st[1] >= 0` (the word solvers compare st[0]):"
