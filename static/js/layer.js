@@ -120,6 +120,15 @@ export class EdgeLayer {
     f.drawUpTo(end, deadline);
   }
 
+  /** The alpha channel of the shown bitmap, row by row (tests compare pictures with it). */
+  alpha() {
+    const { canvas, ctx } = this.front;
+    const rgba = ctx.getImageData(0, 0, canvas.width, canvas.height).data;
+    const out = new Uint8Array(rgba.length / 4);
+    for (let i = 0; i < out.length; i++) out[i] = rgba[4 * i + 3];
+    return out;
+  }
+
   /** Paint the layer onto `ctx` (identity transform, device pixels) for `camera`. */
   paint(ctx, camera) {
     const f = this.front;

@@ -278,6 +278,13 @@ async function boot() {
     get driving() { return Boolean(runner.drive && runner.drive.playing); },
     get layerComplete() { return layer.completeFor(app.state.run, app.camera); },
     get layerEdges() { return layer.front.drawn; },
+    /** The edge layer's bitmap, its alpha channel (a Uint8Array, device pixels row by row). */
+    layerAlpha() { return layer.alpha(); },
+    /** The edges the layer draws, in order: {tree, start, end} (a rewire replaces one in place). */
+    get edgeItems() {
+      return (app.state.run?.items ?? []).filter((it) => it.kind === "edge")
+        .map((it) => ({ tree: it.tree, start: it.path.start, end: it.path.end }));
+    },
     get scenarioId() { return app.state.scenarioId; },
     get shareUrl() { return app.state.share?.url ?? null; },
     get camera() { return { ...app.camera }; },

@@ -3,6 +3,7 @@
 // toast and the list of problems the server found in the scene.
 
 import { locText } from "./api.js";
+import { CostPlot } from "./costplot.js";
 import { SPEEDS, speedLabel } from "./playback.js";
 import { t } from "./strings.js";
 
@@ -13,6 +14,7 @@ export class Panels {
     this.root = root;
     this.$ = (sel) => root.querySelector(sel);
     this.stats = Object.fromEntries([...root.querySelectorAll("[data-stat]")].map((el) => [el.dataset.stat, el]));
+    this.costPlot = new CostPlot(root.querySelector("#stats"));
     this.toastTimer = null;
     this.lastMessage = null;
     this.lastProblems = null;
@@ -69,6 +71,7 @@ export class Panels {
     this.$("#speed-label").textContent = speedLabel(state.speed);
 
     this.renderStats(state, run);
+    this.costPlot.render(run);
     this.renderStatus(state, run);
     this.renderMessage(state.message, run);
     this.renderProblems(state);

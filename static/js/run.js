@@ -33,6 +33,7 @@ export class Run {
     this.t0 = performance.now();
     this.result = null;
     this.revision = 0;
+    this.anytime = false;
     this.reset();
   }
 
@@ -42,6 +43,7 @@ export class Run {
     for (const ev of events) {
       this.events.push(ev);
       this.times.push(t);
+      if (ev.type === "improved") this.anytime = true; // the cost plot is shown
     }
   }
 
@@ -56,7 +58,11 @@ export class Run {
     this.poses = [new Map(), new Map(), new Map(this.base?.poses ?? [])];
     this.items = this.base ? this.base.items.slice() : [];
     this.links = [];
-    this.counts = { iterations: 0, nodes: 0, edges: 0, samples: 0, rejected: 0, checks: 0, expand: 0 };
+    this.edgeAt = [new Map(), new Map(), new Map()]; // node id -> index of its edge in `items`
+    this.edits = 0; // edges replaced in `items` (rewires): the edge layer redraws when it changes
+    this.improvements = []; // the "improved" events applied: the best cost against time
+    this.rewires = [];
+    this.counts = { iterations: 0, nodes: 0, edges: 0, samples: 0, rejected: 0, checks: 0, expand: 0, rewires: 0 };
     this.recentSamples = [];
     this.flashes = [];
     this.expand = null;
@@ -108,6 +114,7 @@ export class Run {
         if (ev.path) {
           c.edges++;
           c.checks += this.checksOf(ev.path);
+          this.edgeAt[ev.tree]?.set(ev.id, this.items.length);
           this.items.push(edgeItem(ev.tree, ev.path));
           this.lastPath = ev.path;
         }
@@ -136,6 +143,12 @@ export class Run {
         this.connected = ev;
         this.lastPath = ev.path;
         break;
+      case "rewire":
+        this.rewire(ev, now);
+        break;
+      case "improved":
+        this.improvements.push(ev);
+        break;
       case "solution":
         this.solution = ev;
         break;
@@ -147,6 +160,24 @@ export class Run {
     }
     this.lastEvent = ev;
     this.status = describe(ev, { iteration: this.iteration });
+  }
+
+  /** A node's edge replaced by the one from its new parent; it flashes with the old one. */
+  rewire(ev, now) {
+    this.counts.rewires++;
+    this.counts.checks += this.checksOf(ev.path);
+    this.lastPath = ev.path;
+    const at = this.edgeAt[ev.tree]?.get(ev.id);
+    const old = at === undefined ? null : this.items[at].path;
+    if (at === undefined) {
+      this.edgeAt[ev.tree]?.set(ev.id, this.items.length);
+      this.items.push(edgeItem(ev.tree, ev.path));
+    } else {
+      this.items[at] = edgeItem(ev.tree, ev.path);
+      this.edits++;
+    }
+    this.rewires.push({ ev, old, t: now });
+    if (this.rewires.length > FLASHES) this.rewires.shift();
   }
 
   /** An estimate of the poses checked along a path (the server reports the exact total at the end). */

@@ -41,6 +41,13 @@ const STRINGS = {
     "stat.edges": "hrany", "stat.rejected": "zamítnuto", "stat.collision_checks": "kontroly kolizí",
     "stat.elapsed_s": "čas", "stat.path_length": "délka cesty",
     "mode.idle": "nečinný", "mode.drawing": "kreslení", "mode.planning": "plánování", "mode.paused": "pozastaveno", "mode.done": "hotovo",
+    // anytime planners (RRT*, PRM*): the cost plot and the narration of rewires and improvements
+    "stat.best_cost": "nejlepší cena cesty", "cost.none": "zatím bez cesty",
+    "cost.value": "{cost} v čase {time} s (zlepšení: {n})",
+    "cost.label": "Cena nejlepší cesty v závislosti na výpočetním čase: zlepšení {n}, z {first} v čase {first_time} s na {cost} v čase {time} s",
+    "cost.label_none": "Cena nejlepší cesty v závislosti na výpočetním čase: zatím bez cesty",
+    "ev.rewire": "uzel {id} přepojen: přes nového rodiče {parent} je on i jeho podstrom levnější o {saved}",
+    "ev.improved": "cesta zlepšena v iteraci {iteration}: cena {cost}, délka {length} m, uzlů: {nodes}, po {time} s výpočtu",
     // sidebar
     "sidebar": "Scéna a nastavení", "scene": "Scéna", "example": "Příklad", "example.label": "Přiložený příklad",
     "open": "Otevřít", "open.title": "Otevřít vybraný příklad",
