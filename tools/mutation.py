@@ -14,7 +14,12 @@ Mutate a copy of the repository, never the tree others work in::
     .venv/bin/python tools/mutation.py rerun collision   # the survivors again, after new tests
     .venv/bin/python tools/mutation.py report --markdown # the tables of docs/mutation.md
 
-``run`` lowers its own priority (nice 19) and runs one mutant at a time. A group has thousands of
+The tests import ``pathviz`` from the mutated tree (``PYTHONPATH=<tree>/src``, ahead of the
+venv's editable install of the main checkout); ``run`` checks that before it starts.
+
+``run`` lowers its own priority (nice 19, ``--nice``) and runs one mutant at a time, its tests in
+a capped address space (``memory-gb``). ``rerun`` runs only the survivors; ``run`` without
+``--fresh`` resumes the mutants a ``--budget`` left pending. A group has thousands of
 mutants (cosmic-ray swaps every operator for each of its peers), so ``run`` samples mutation
 sites: it draws ``sample`` sites (a position and an operator kind, e.g. the ``<`` on one line)
 at random with a fixed seed and one of the replacements at each, and marks the rest skipped.
@@ -30,11 +35,9 @@ with an empty numba cache (every kernel recompiles); all others share a warm one
 from __future__ import annotations
 
 import argparse
-import ast
 import hashlib
 import json
 import os
-import random
 import resource
 import shutil
 import sqlite3
@@ -46,6 +49,7 @@ from pathlib import Path
 from typing import Any
 
 from mutation_report import cmd_report, config, print_group, results, say, session_dir
+from mutation_sample import sample_jobs
 
 TREE = Path(__file__).resolve().parents[1]
 WORK = Path(tempfile.gettempdir()) / "pathviz-mutation"
@@ -91,46 +95,6 @@ def cmd_pytest(args: argparse.Namespace) -> int:
 
 
 # ---- sessions -----------------------------------------------------------------------------------
-
-def annotation_spans(path: Path) -> list[tuple[tuple[int, int], tuple[int, int]]]:
-    """(row, col) spans of every annotation in a module."""
-    spans = []
-    for node in ast.walk(ast.parse(path.read_text())):
-        notes: list[ast.expr | None] = []
-        if isinstance(node, ast.arg | ast.AnnAssign):
-            notes.append(node.annotation)
-        elif isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef):
-            notes.append(node.returns)
-        for a in notes:
-            if a is not None and a.end_lineno is not None and a.end_col_offset is not None:
-                spans.append(((a.lineno, a.col_offset), (a.end_lineno, a.end_col_offset)))
-    return spans
-
-
-def operator_kind(name: str) -> str:
-    """``core/ReplaceBinaryOperator_Add_Mul`` -> ``core/ReplaceBinaryOperator_Add``."""
-    head, _, rest = name.partition("_")
-    return head + ("_" + rest.split("_")[0] if rest else "")
-
-
-def sample_jobs(db: Path, tree: Path, n: int, seed: int) -> tuple[list[str], int]:
-    """Job ids of one mutant at each of ``n`` random sites, and the number of mutants in all."""
-    con = sqlite3.connect(db)
-    rows = con.execute("select job_id, module_path, operator_name, start_pos_row, start_pos_col,"
-                       " end_pos_row, end_pos_col from mutation_specs order by job_id").fetchall()
-    con.close()
-    spans = {p: annotation_spans(tree / p) for p in {r[1] for r in rows}}
-    sites: dict[tuple[Any, ...], list[str]] = {}
-    for job, path, op, r0, c0, r1, c1 in rows:
-        if any(a <= (r0, c0) and (r1, c1) <= b for a, b in spans[path]):
-            continue
-        sites.setdefault((path, operator_kind(op), r0, c0, r1, c1), []).append(job)
-    rng = random.Random(seed)
-    keys = sorted(sites)
-    chosen = rng.sample(keys, min(n, len(keys))) if n > 0 else keys
-    jobs = [rng.choice(sorted(sites[k])) for k in chosen]
-    return jobs, sum(len(v) for v in sites.values())
-
 
 def write_config(tree: Path, work: Path, name: str, cfg: dict[str, Any], timeout: float) -> Path:
     group = cfg["groups"][name]
