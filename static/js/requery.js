@@ -60,6 +60,7 @@ export class Requery {
     this.query = null; // the query being streamed, or the last one
     this.wanted = null; // [start, goal] to query when the current query ends
     this.saved = null; // figures of the last finished query
+    this.lostWhy = null; // why the server stopped keeping the roadmap
     this.cancels = 0; // queries cancelled because the start or goal moved on
     this.stopped = 0; // queries the server reported stopped
   }
@@ -109,9 +110,8 @@ export class Requery {
 
   /** Once per frame: take what the socket brought and apply the query's events. */
   tick(now) {
-    if (!this.stream) return;
-    for (const msg of this.stream.drain()) this.handle(msg);
-    const q = this.query;
+    if (this.stream) for (const msg of this.stream.drain()) this.handle(msg);
+    const q = this.query; // may still be applying after the socket went
     if (!q || this.app.state.run !== q || q.reported) return;
     if (this.playback.follow(q, FOLLOW_MS, now) > 0) this.app.dirty = true;
     if (q.result && q.atEnd) this.finish(q);
@@ -161,7 +161,8 @@ export class Requery {
     q.status = this.saved.text;
     if (!(q.cancelled && this.wanted)) this.app.message(this.saved.text, q.result.status === "solved" ? "success" : "info");
     this.app.store.set({ runState: "done" });
-    if (this.wanted) this.send();
+    if (!this.stream && this.lostWhy) this.sayLost();
+    else if (this.wanted) this.send();
   }
 
   refused(msg) {
@@ -169,16 +170,25 @@ export class Requery {
     if (q) { q.refused = true; q.status = msg.message; }
     this.app.message(t("requery.refused", `query refused: ${msg.message}`, { why: msg.message }), "error");
     this.app.store.set({ runState: "done" });
-    if (this.wanted) this.send();
+    if (this.wanted && this.stream) this.send();
   }
 
   lost(reason) {
     if (!this.stream) return;
     const had = this.kept;
+    const q = this.query;
+    if (this.busy && !q.result) q.refused = true; // it will not be answered
     this.stream.close();
     this.stream = null;
     this.kept = null;
-    if (had) this.app.message(t("requery.lost", `the roadmap is no longer kept (${reason}): edits discard the run`, { why: reason }));
+    this.wanted = null;
+    if (had) this.lostWhy = reason;
+    if (had && !this.busy) this.sayLost(); // else once the query's result is shown
+  }
+
+  sayLost() {
+    const why = this.lostWhy;
+    this.app.message(t("requery.lost", `the roadmap is no longer kept (${why}): edits discard the run`, { why }));
   }
 
   /** What tests and the curious may read. */

@@ -105,7 +105,7 @@ def test_a_long_query_gives_way_to_newer_poses(applet, tmp_path):
     applet.page.set_input_files("#upload", str(scene))
     applet.wait("p.scenario.name === 'walled' && p.validation !== null")
     applet.choose_planner("prm")
-    applet.set_param("time_limit", 1)
+    applet.set_param("time_limit", 2)
     applet.page.locator("#planner-form input[name=flood_fill]").uncheck()
     applet.set_speed(None)
     applet.command("run")
