@@ -6,9 +6,11 @@ walled in (so the run only ends at max_nodes: the flood fill, which would prove 
 off at once, is switched off), streams at full speed and records
 requestAnimationFrame timestamps in the page, the applet's own work per frame and long tasks.
 Then pans and zooms over the finished tree. Prints the median and the longest frame of each
-phase.
+phase, for the applet as it opens and in presenter mode (a larger canvas, lines drawn twice as
+thick), each on a page of its own, and the ratio of the applet's work between them.
 
     .venv/bin/python benchmarks/bench_browser.py [--nodes 20000] [--range 0.5] [--nice 10]
+        [--modes normal,presenter,presenter-1080p]
 """
 
 from __future__ import annotations
@@ -94,6 +96,67 @@ def summary(rec: dict) -> dict[str, float]:
             "long_tasks": len(rec["longTasks"]), "longest_task_ms": max(rec["longTasks"] or [0])}
 
 
+def measure(browser, base: str, session: dict, presenter: bool, size: tuple[int, int]) -> dict:
+    """Stream the run, pan and zoom, scrub: one page, normal or in presenter mode."""
+    page = browser.new_page(viewport={"width": size[0], "height": size[1]})
+    page.on("pageerror", lambda e: sys.stderr.write(f"page error: {e}\n"))
+    saved = json.dumps(json.dumps(session))
+    page.add_init_script(f"localStorage.setItem('pathviz.session.v1', {saved});"
+                         "localStorage.setItem('pathviz.tour.v1', 'done');")
+    page.goto(base + "/")
+    page.wait_for_selector("#applet[data-ready=true]")
+    page.wait_for_function("() => window.pathviz.validation !== null")
+    if presenter:
+        page.keyboard.press("m")  # a key press: the browser grants full screen
+        page.wait_for_function("() => window.pathviz.presenter !== 'off'")
+        page.wait_for_timeout(300)
+    canvas = page.locator("#scene").bounding_box()
+    page.evaluate(RECORDER)
+    t0 = time.perf_counter()
+    page.keyboard.press("r")
+    page.wait_for_function(
+        "() => !['planning', 'paused'].includes(window.pathviz.mode)",
+        timeout=600_000, polling=500)
+    if page.evaluate("() => window.pathviz.mode") != "done":
+        message = page.evaluate("() => window.pathviz.message")
+        raise SystemExit(f"the run did not start: {message}")
+    page.wait_for_function("() => window.pathviz.layerComplete", timeout=60_000)
+    wall = time.perf_counter() - t0
+    stream = page.evaluate(STOP)
+    counts = page.evaluate("() => [window.pathviz.nodeCount, window.pathviz.edgeCount,"
+                           " window.pathviz.received, window.pathviz.presenter]")
+
+    # Pan and zoom over the finished tree: the layer is redrawn in time-boxed chunks.
+    page.evaluate(RECORDER)
+    cx, cy = canvas["x"] + canvas["width"] / 2, canvas["y"] + canvas["height"] / 2
+    page.mouse.move(cx, cy)
+    page.mouse.down(button="middle")  # the middle button always pans
+    for i in range(40):
+        page.mouse.move(cx + 4 * i, cy + 2 * i)
+    page.mouse.up(button="middle")
+    for _ in range(10):
+        page.mouse.wheel(0, -120)
+        page.wait_for_timeout(30)
+    page.wait_for_function("() => window.pathviz.layerComplete", timeout=60_000)
+    page.wait_for_timeout(300)
+    view = page.evaluate(STOP)
+
+    # Scrub the replay over the whole tree (view fitted again): back to a quarter,
+    # forwards to three quarters, then the end.
+    page.keyboard.press("f")
+    page.wait_for_function("() => window.pathviz.layerComplete", timeout=60_000)
+    page.evaluate(RECORDER)
+    scrub = page.locator("#scrub")
+    for frac in (0.25, 0.75, 1.0):
+        scrub.fill(str(int(frac * counts[2])))
+        page.wait_for_function("() => window.pathviz.layerComplete", timeout=60_000)
+    page.wait_for_timeout(200)
+    seek = page.evaluate(STOP)
+    page.close()
+    return {"wall": wall, "counts": counts, "canvas": canvas, "stream": summary(stream),
+            "view": summary(view), "seek": summary(seek)}
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--nodes", type=int, default=20_000)
@@ -101,85 +164,58 @@ def main() -> int:
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--nice", type=int, default=10,
                     help="niceness of the server process (0: same priority as the browser)")
+    ap.add_argument("--modes", default="normal,presenter",
+                    help="comma-separated: normal, presenter (1280x720), presenter-1080p")
     args = ap.parse_args()
     from playwright.sync_api import sync_playwright
 
+    modes = {"normal": (False, (1280, 720)), "presenter": (True, (1280, 720)),
+             "presenter-1080p": (True, (1920, 1080))}
     server, base = serve(args.nice)
     session = {"scenario": scenario(), "speed": None,
                "settings": {"planner": "rrt", "seed": args.seed,
                             "params": {"range": args.range, "max_nodes": args.nodes,
                                        "max_iterations": 2_000_000, "time_limit": 120.0,
                                        "goal_bias": 0.05, "flood_fill": False}}}
+    results = {}
     try:
         with sync_playwright() as pw:
             browser = pw.chromium.launch(executable_path=CHROMIUM, args=ARGS)
-            page = browser.new_page(viewport={"width": 1280, "height": 720})
-            page.on("pageerror", lambda e: sys.stderr.write(f"page error: {e}\n"))
-            saved = json.dumps(json.dumps(session))
-            page.add_init_script(f"localStorage.setItem('pathviz.session.v1', {saved})")
-            page.goto(base + "/")
-            page.wait_for_selector("#applet[data-ready=true]")
-            page.wait_for_function("() => window.pathviz.validation !== null")
-            page.evaluate(RECORDER)
-            t0 = time.perf_counter()
-            page.click("[data-command=run]")
-            page.wait_for_function(
-                "() => !['planning', 'paused'].includes(window.pathviz.mode)",
-                timeout=600_000, polling=500)
-            if page.evaluate("() => window.pathviz.mode") != "done":
-                message = page.evaluate("() => window.pathviz.message")
-                sys.stderr.write(f"the run did not start: {message}\n")
-                return 1
-            page.wait_for_function("() => window.pathviz.layerComplete", timeout=60_000)
-            wall = time.perf_counter() - t0
-            stream = page.evaluate(STOP)
-            nodes = page.evaluate("() => window.pathviz.nodeCount")
-            edges = page.evaluate("() => window.pathviz.edgeCount")
-            events = page.evaluate("() => window.pathviz.received")
-
-            # Pan and zoom over the finished tree: the layer is redrawn in time-boxed chunks.
-            page.evaluate(RECORDER)
-            box = page.locator("#scene").bounding_box()
-            cx, cy = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
-            page.mouse.move(cx, cy)
-            page.mouse.down(button="middle")  # the middle button always pans
-            for i in range(40):
-                page.mouse.move(cx + 4 * i, cy + 2 * i)
-            page.mouse.up(button="middle")
-            for _ in range(10):
-                page.mouse.wheel(0, -120)
-                page.wait_for_timeout(30)
-            page.wait_for_function("() => window.pathviz.layerComplete", timeout=60_000)
-            page.wait_for_timeout(300)
-            view = page.evaluate(STOP)
-
-            # Scrub the replay over the whole tree (view fitted again): back to a quarter,
-            # forwards to three quarters, then the end.
-            page.keyboard.press("f")
-            page.wait_for_function("() => window.pathviz.layerComplete", timeout=60_000)
-            page.evaluate(RECORDER)
-            scrub = page.locator("#scrub")
-            for frac in (0.25, 0.75, 1.0):
-                scrub.fill(str(int(frac * events)))
-                page.wait_for_function("() => window.pathviz.layerComplete", timeout=60_000)
-            page.wait_for_timeout(200)
-            seek = page.evaluate(STOP)
+            for mode in args.modes.split(","):
+                results[mode] = measure(browser, base, session, *modes[mode])
             browser.close()
     finally:
         server.terminate()
         server.wait(timeout=10)
 
-    s, v, k = summary(stream), summary(view), summary(seek)
     out = sys.stdout
-    out.write(f"run: {nodes} nodes, {edges} edges, {events} events in {wall:.1f} s\n")
-    for name, r in (("while streaming", s), ("pan and zoom", v), ("scrubbing the replay", k)):
-        out.write(f"{name}: {r['frames']} frames at {r['fps']:.0f} fps; frame interval median "
-                  f"{r['median_ms']:.1f} ms, p99 {r['p99_ms']:.1f} ms, max {r['max_ms']:.1f} ms "
-                  f"({r['over_50ms']} over 50 ms); applet work per frame median "
-                  f"{r['work_median_ms']:.2f} ms, max {r['work_max_ms']:.1f} ms; "
-                  f"{r['long_tasks']} long tasks (longest {r['longest_task_ms']:.0f} ms)\n")
-    # At 60 Hz a frame interval cannot be below 16.7 ms: the median target is on the work.
-    ok = s["work_median_ms"] < 16 and s["max_ms"] <= 50 and v["max_ms"] <= 50
+    ok = True
+    for mode, r in results.items():
+        nodes, edges, events, shown = r["counts"]
+        c = r["canvas"]
+        out.write(f"== {mode} (presenter: {shown}; canvas {c['width']:.0f}x{c['height']:.0f} px)\n")
+        out.write(f"run: {nodes} nodes, {edges} edges, {events} events in {r['wall']:.1f} s\n")
+        for name, key in (("while streaming", "stream"), ("pan and zoom", "view"),
+                          ("scrubbing the replay", "seek")):
+            x = r[key]
+            out.write(f"{name}: {x['frames']} frames at {x['fps']:.0f} fps; frame interval "
+                      f"median {x['median_ms']:.1f} ms, p99 {x['p99_ms']:.1f} ms, max "
+                      f"{x['max_ms']:.1f} ms ({x['over_50ms']} over 50 ms); applet work per "
+                      f"frame median {x['work_median_ms']:.2f} ms, max {x['work_max_ms']:.1f} ms; "
+                      f"{x['long_tasks']} long tasks (longest {x['longest_task_ms']:.0f} ms)\n")
+        # At 60 Hz a frame interval cannot be below 16.7 ms: the median target is on the work.
+        ok &= r["stream"]["work_median_ms"] < 16 and r["stream"]["max_ms"] <= 50 \
+            and r["view"]["max_ms"] <= 50
+    if "normal" in results:
+        n = results["normal"]
+        for mode, r in results.items():
+            if mode == "normal":
+                continue
+            ratio = {k: r[k]["work_median_ms"] / max(n[k]["work_median_ms"], 1e-9)
+                     for k in ("stream", "view", "seek")}
+            out.write(f"{mode} against normal, applet work per frame (median): streaming "
+                      f"{ratio['stream']:.2f}x, pan and zoom {ratio['view']:.2f}x, scrubbing "
+                      f"{ratio['seek']:.2f}x\n")
     out.write("target (median < 16 ms, none > 50 ms): " + ("met" if ok else "NOT met") + "\n")
     return 0
 

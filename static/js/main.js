@@ -228,13 +228,13 @@ async function boot() {
       seen = app.store.version;
       panelsAt = now;
       panels.render(st, runner, app.history);
-      room.picks.render();
       const running = st.mode === "planning" || st.mode === "paused";
       const loaded = st.loads !== loads;  // a new scene: its values replace refused entries
       loads = st.loads;
       robotForm.render(st.scenario, running, loaded);
       plannerForm.render(st.settings, running, loaded);
       runCheck.render(st);
+      room.picks.render();  // after the forms: it mirrors their selects
     }
     work[frames++ % work.length] = performance.now() - t0;
     requestAnimationFrame(frame);

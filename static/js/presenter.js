@@ -23,9 +23,10 @@ export class Presenter {
     this.fullscreen = false; // whether the browser granted full screen this time
     document.addEventListener("fullscreenchange", () => {
       const mine = document.fullscreenElement === this.root;
-      if (this.fullscreen && !mine && this.on) this.exit(); // Esc or F11 left full screen
+      if (this.fullscreen && !mine && this.on) { this.exit(); return; } // Esc left full screen
       this.fullscreen = mine;
       this.sync();
+      if (this.on) this.onChange(true); // the screen's size now: fit the view again
     });
   }
 

@@ -58,6 +58,14 @@ def box(a: Applet, sel: str) -> dict[str, float]:
 
 def test_robot_and_planner_are_chosen_at_the_top_at_1280x720(chromium, live_server):
     with opened(chromium, live_server, init="") as a:  # a first visit: the tour is open too
+        a.wait("p.tourStep === 0")
+        # On load, before any choice: the pickers show what the forms hold.
+        shown = a.page.evaluate("""() => ['#pick-robot', '#pick-planner'].map((s) => {
+            const e = document.querySelector(s); return [e.value, e.options.length]; })""")
+        assert shown[0][0] == a.get("scenario.robot.model") and shown[0][1] >= 4
+        assert shown[1][0] == a.get("settings.planner") and shown[1][1] >= 4
+        SHOTS.mkdir(parents=True, exist_ok=True)
+        a.page.screenshot(path=str(SHOTS / "guided-start.png"))
         for sel in ("#pick-robot", "#pick-planner"):
             b = box(a, sel)
             assert b["y"] >= 0 and b["y"] + b["height"] <= VIEWPORT["height"], sel
@@ -70,7 +78,6 @@ def test_robot_and_planner_are_chosen_at_the_top_at_1280x720(chromium, live_serv
         # ... and the form's own choice shows in the picker.
         a.page.select_option("#planner-form select[name=planner]", "est")
         a.page.wait_for_function("() => document.querySelector('#pick-planner').value === 'est'")
-        a.screenshot("classroom-pickers")
 
 
 def test_the_guided_start_opens_once_and_reopens_from_its_button(chromium, live_server):
@@ -110,6 +117,9 @@ def test_the_guided_start_in_czech_links_czech_lessons(chromium, live_server):
         text = a.page.locator("#tour [data-tour-text]").inner_text()
         assert text.startswith("Nakreslete překážky")
         assert "Průvodce" in a.page.inner_text("#tour h2")
+        # Each panel of the side bar links its lesson, in Czech.
+        hrefs = a.page.eval_on_selector_all(".sidebar details .learn a", "ls => ls.map(l => l.href)")
+        assert len(hrefs) == 3 and all("/cs/tutorials/" in h for h in hrefs), hrefs
 
 
 def test_presenter_mode_at_1080p(chromium, live_server):
