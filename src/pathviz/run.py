@@ -66,6 +66,10 @@ def setup(scenario: Scenario, planner: str = "rrt-connect", params: Mapping[str,
 def _setup(scenario: Scenario, planner: str, params: Mapping[str, Any] | None, seed: int,
            term: Termination | None) -> Setup:
     cls = get_planner(planner)
+    models = getattr(cls, "models", None)  # the robot models it plans for (None: every one)
+    if models is not None and scenario.robot.model not in models:
+        raise ScenarioError.at(["planner"], f"{cls.label} plans only for the robot models "
+                               f"{', '.join(models)}, not for {scenario.robot.model}")
     values = resolve(cls.params, params)
     model = build_model(scenario.robot)
     checker = CollisionChecker(scenario.bounds, scenario.obstacles, model.place, model.rho,
@@ -172,8 +176,9 @@ def _warm(model: str) -> None:
     if model in ("dubins", "reeds_shepp"):
         robot["turning_radius"] = 1.0
     scenario = parse_scenario({**_WARM_SCENE, "robot": robot})
-    for name in PLANNERS:
-        collect(run_setup(_setup(scenario, name, {"max_nodes": 60}, 0, None)))
+    for name, cls in PLANNERS.items():
+        if model in (getattr(cls, "models", None) or (model,)):
+            collect(run_setup(_setup(scenario, name, {"max_nodes": 60}, 0, None)))
 
 
 def warm_up(models: Iterable[str] | None = None) -> None:

@@ -45,6 +45,8 @@ VARIANTS: dict[str, tuple[str, dict[str, Any]]] = {
 OPTIMAL = {"prm-star": ("prm-star", {"improve_iterations": 50})}
 OPTIMAL_CASES = [("maze_holonomic", "holonomic"), ("maze_diff_drive", "diff_drive"),
                  ("open_dubins", "dubins"), ("parallel_parking_reeds_shepp", "reeds_shepp")]
+# Planners for the cars only: swept over the car cases below.
+CAR = {"hybrid-astar": ("hybrid-astar", {})}
 # (example, model): each bundled example with its own robot, and turned into other robots where
 # the result is solvable (found by these planners at both seeds).
 CASES = [
@@ -100,7 +102,7 @@ def event_problems(scenario: Any, events: list[Event]) -> list[str]:
 def run(scenario: Any, variant: str, seed: int, params: dict[str, Any]
         ) -> tuple[list[Event], SolutionFound | None]:
     """The run's events (shortcutting off) and, if solved, its path shortcut."""
-    planner, own = {**VARIANTS, **OPTIMAL}[variant]
+    planner, own = {**VARIANTS, **OPTIMAL, **CAR}[variant]
     s = setup(scenario, planner, {**own, **BUDGET, **params, "shortcut": False}, seed)
     events = list(run_setup(s))
     raw = events[-2] if len(events) > 1 else None
@@ -131,6 +133,14 @@ def test_paths_are_valid(name: str, model: str, variant: str) -> None:
 @pytest.mark.parametrize("variant", sorted(OPTIMAL))
 @pytest.mark.parametrize("name,model", OPTIMAL_CASES)
 def test_optimal_planners_paths_are_valid(name: str, model: str, variant: str) -> None:
+    test_paths_are_valid(name, model, variant)
+
+
+@pytest.mark.parametrize("variant", sorted(CAR))
+# (The Reeds-Shepp maze, some 5 s a run here, is solved in test_planners_contract.py.)
+@pytest.mark.parametrize("name,model", [c for c in CASES if c[1] in ("dubins", "reeds_shepp")
+                                        and c != ("maze_reeds_shepp", "reeds_shepp")])
+def test_car_planners_paths_are_valid(name: str, model: str, variant: str) -> None:
     test_paths_are_valid(name, model, variant)
 
 

@@ -22,7 +22,17 @@ from pathviz.scenario import load_example
 SCENARIOS = ["open_holonomic", "maze_holonomic", "maze_diff_drive", "open_dubins",
              "open_reeds_shepp", "parallel_parking_reeds_shepp", "narrow_passage_reeds_shepp",
              "maze_reeds_shepp", "dead_end_uturn_reeds_shepp"]
-PLANNER_NAMES = sorted(PLANNERS)
+# Planners for every robot model; one for some models only (Hybrid A*, for the cars) solves
+# the examples of those models here and has the rest of its contract in its own test file.
+PLANNER_NAMES = sorted(n for n, c in PLANNERS.items() if getattr(c, "models", None) is None)
+
+
+def plans_for(planner: str, name: str) -> bool:
+    models = getattr(PLANNERS[planner], "models", None)
+    return models is None or load_example(name).robot.model in models
+
+
+SOLVES = [(n, p) for n in SCENARIOS for p in sorted(PLANNERS) if plans_for(p, n)]
 
 
 def check_solution(name, sol: SolutionFound, resolution=0.1):
@@ -33,8 +43,7 @@ def check_solution(name, sol: SolutionFound, resolution=0.1):
     assert sol.length == pytest.approx(sum(p.length for p in sol.paths))
 
 
-@pytest.mark.parametrize("planner", PLANNER_NAMES)
-@pytest.mark.parametrize("name", SCENARIOS)
+@pytest.mark.parametrize(("name", "planner"), SOLVES)
 def test_solves_example(planner, name):
     r = collect(plan(load_example(name), planner, {"time_limit": 60}, seed=1), keep=True)
     assert r.finished.status is Status.SOLVED, r.finished.reason

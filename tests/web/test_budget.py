@@ -135,8 +135,10 @@ before = compiled()
 with TestClient(app):
     started = compiled()
     for name in ("maze_holonomic", "maze_diff_drive", "open_dubins", "open_reeds_shepp"):
-        for planner in PLANNERS:
-            collect(plan(load_example(name), planner, {"max_nodes": 300}, seed=1))
+        for planner, cls in PLANNERS.items():
+            scene = load_example(name)
+            if scene.robot.model in (getattr(cls, "models", None) or (scene.robot.model,)):
+                collect(plan(scene, planner, {"max_nodes": 300}, seed=1))
     ran = compiled()
 print(json.dumps({"before": before, "started": started, "ran": ran}))
 """

@@ -34,8 +34,10 @@ def cli_figures(capsys: pytest.CaptureFixture[str], scene: str, planner: str, se
     return {"status": doc["status"], "reason": doc["reason"], **doc["stats"]}
 
 
-CASES = [("open_holonomic", name) for name in sorted(PLANNERS)] + [
-    ("open_reeds_shepp", "rrt-connect"), ("open_reeds_shepp", "prm")]
+CASES = [("open_holonomic", name) for name in sorted(PLANNERS)
+         if getattr(PLANNERS[name], "models", None) is None] + [
+    ("open_reeds_shepp", "rrt-connect"), ("open_reeds_shepp", "prm"),
+    ("open_reeds_shepp", "hybrid-astar")]
 
 
 @pytest.mark.parametrize(("scene", "planner"), CASES)

@@ -19,6 +19,8 @@ PLANNER_RUNS = [("prm", {}), ("rrt", {"range": 3.0}), ("rrt-connect", {"range": 
                 ("est", {"bidirectional": True}), ("est", {"bidirectional": False}),
                 ("rrt-star", {"range": 3.0, "improve_iterations": 40}), ("kpiece", {"range": 3.0}),
                 ("prm-star", {"improve_iterations": 40})]
+# Planners for the cars only, and deterministic by design: they draw no random numbers.
+CAR_RUNS = [("hybrid-astar", {})]
 BUDGET = {"max_nodes": 120, "time_limit": 10.0}  # REST allows at most the 10 s request timeout
 
 
@@ -31,7 +33,7 @@ def small_scene(model: str) -> dict[str, Any]:
 
 
 def test_every_planner_is_covered():
-    assert {name for name, _ in PLANNER_RUNS} == set(PLANNERS)
+    assert {name for name, _ in PLANNER_RUNS + CAR_RUNS} == set(PLANNERS)
 
 
 @pytest.mark.parametrize("model", list(ROBOTS))
@@ -62,3 +64,23 @@ def test_library_rest_and_websocket_agree(client, talk, helpers, model, planner,
 
     other = helpers.strip_times(helpers.reference(scene, planner, params, seed + 1))
     assert other != lib  # the seed matters: the agreement above is not between constant outputs
+
+
+@pytest.mark.parametrize("model", ["dubins", "reeds_shepp"])
+@pytest.mark.parametrize(("planner", "extra"), CAR_RUNS, ids=[n for n, _ in CAR_RUNS])
+def test_car_planners_agree_and_ignore_the_seed(client, talk, helpers, model, planner, extra):
+    scene, params = small_scene(model), {**BUDGET, **extra}
+    lib = helpers.strip_times(helpers.reference(scene, planner, params, 7))
+    assert lib[-1]["type"] == "finished" and lib[-1]["status"] == "solved", lib[-1]
+    r = client.post("/api/plan", json={"scenario": scene, "planner": planner, "params": params,
+                                       "seed": 7, "include_tree": True})
+    assert r.status_code == 200, r.text
+    assert helpers.strip_times(r.json()["tree"]) == lib
+    with client.websocket_connect("/ws/plan") as ws:
+        t = talk(ws)
+        t.send(type="plan", scenario=scene, planner=planner, params=params, seed=7)
+        assert helpers.strip_times(helpers.events_of(t.run_to_end())) == lib
+    assert helpers.strip_times(helpers.reference(scene, planner, params, 8)) == lib
+    assert helpers.strip_times(helpers.reference(small_scene("reeds_shepp" if model == "dubins"
+                                                             else "dubins"),
+                                                 planner, params, 7)) != lib

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathviz.planners.base import Planner
 from pathviz.planners.est import EST
+from pathviz.planners.hybrid_astar import HybridAStar
 from pathviz.planners.kpiece import KPIECE
 from pathviz.planners.prm import PRM
 from pathviz.planners.prm_star import PRMStar
@@ -14,4 +15,4 @@ from pathviz.planners.rrt_star import RRTStar
 __all__ = ["Planner", "PLANNERS"]
 
 PLANNERS: dict[str, type[Planner]] = {
-    p.name: p for p in (PRM, RRT, RRTConnect, EST, RRTStar, PRMStar, KPIECE)}
+    p.name: p for p in (PRM, RRT, RRTConnect, EST, RRTStar, PRMStar, KPIECE, HybridAStar)}

@@ -188,7 +188,16 @@ class PlannerInfo(BaseModel):
     summary: str
     description: str = ""
     multi_query: bool = False
+    models: list[str] | None = Field(default=None, description="The robot models it plans "
+                                     "for; absent: every model")
     params: list[ParamInfo]
+
+    @model_serializer(mode="wrap")
+    def _drop_all_models(self, handler: SerializerFunctionWrapHandler) -> dict[str, Any]:
+        out: dict[str, Any] = handler(self)
+        if out.get("models") is None:
+            out.pop("models", None)  # plans for every robot model
+        return out
 
 
 class ExampleInfo(BaseModel):

@@ -85,6 +85,7 @@ ERRORS: dict[str, str] = {
     "example.unknown": "no bundled example named {name}",
     "example.not_found": "no example named {name}",
     "planner.unknown": "unknown planner {name} (known: {known})",
+    "planner.models": "{planner} plans only for the robot models {models}, not for {model}",
     "param.unknown": "unknown parameter (known: {known})",
     # the lessons' endpoints
     "curves.radius": "no path reaches the goal at radius {radius}: too small or too large against "

@@ -68,6 +68,7 @@ ERRORS: dict[str, str] = {
     "example.unknown": "přiložený příklad {name} neexistuje",
     "example.not_found": "příklad {name} neexistuje",
     "planner.unknown": "neznámý plánovač {name} (známé: {known})",
+    "planner.models": "{planner} plánuje jen pro modely robotů {models}, ne pro {model}",
     "param.unknown": "neznámý parametr (známé: {known})",
     "curves.radius": "při poloměru {radius} do cíle žádná cesta nevede: poloměr je vůči "
                      "souřadnicím konfigurací příliš malý, nebo příliš velký",
