@@ -98,6 +98,9 @@ def _planners(args: argparse.Namespace) -> int:
         _out(f"{cls.name}: {cls.summary}")
         if cls.description:
             _out(textwrap.fill(cls.description, 96, initial_indent="  ", subsequent_indent="  "))
+        models = getattr(cls, "models", None)
+        if models is not None:
+            _out(f"  robot models: {', '.join(models)} only")
         for p in cls.params:
             rng = f" [{p.low:g}..{p.high:g}]" if p.low is not None and p.high is not None else ""
             unit = f" {p.unit}" if p.unit else ""

@@ -4,6 +4,7 @@ draws no random numbers, and a clear refusal for robots it does not plan for."""
 from __future__ import annotations
 
 import heapq
+import json
 import math
 from typing import Any
 
@@ -15,9 +16,11 @@ from hypothesis import strategies as st
 
 from helpers import example_as
 from pathcheck import collides, path_problems
+from pathviz.cli import main
 from pathviz.events import EdgeRejected, Event, NodeAdded, NodeExpanded, SolutionFound, Status
 from pathviz.planners.hybrid_heuristic import DistanceGrid, reference_radius
-from pathviz.run import run_setup, setup
+from pathviz.problem import Termination
+from pathviz.run import plan, run_setup, setup
 from pathviz.scenario import ScenarioError, load_example
 from pathviz.web.i18n.reasons import localize
 
@@ -96,6 +99,16 @@ def test_every_seed_gives_the_same_events() -> None:
     assert runs[0] == runs[1] == runs[2] and len(runs[0]) > 50
 
 
+def test_a_stop_request_ends_the_search_promptly() -> None:
+    term = Termination()
+    events = plan(load_example("maze_reeds_shepp"), "hybrid-astar", {"time_limit": 60}, 0,
+                  term=term)
+    before = [next(events) for _ in range(200)]
+    term.cancel.set()
+    after = list(events)
+    assert len(before) == 200 and after[-1].status is Status.STOPPED and len(after) <= 10
+
+
 @pytest.mark.parametrize("model", ["holonomic", "diff_drive"])
 def test_refuses_robots_it_does_not_plan_for(model: str) -> None:
     with pytest.raises(ScenarioError) as exc:
@@ -103,6 +116,16 @@ def test_refuses_robots_it_does_not_plan_for(model: str) -> None:
     assert exc.value.errors[0]["loc"] == ["planner"]
     msg = exc.value.errors[0]["msg"]
     assert msg == f"Hybrid A* plans only for the robot models dubins, reeds_shepp, not for {model}"
+
+
+def test_the_planner_lists_say_which_robots_it_plans_for(capsys: Any) -> None:
+    assert main(["planners"]) == 0
+    block = capsys.readouterr().out.split("\nhybrid-astar: ", 1)[1].split("\n    ", 1)[0]
+    assert block.splitlines()[-1] == "  robot models: dubins, reeds_shepp only"
+    assert main(["planners", "--json"]) == 0
+    doc = {p["name"]: p for p in json.loads(capsys.readouterr().out)}
+    assert doc["hybrid-astar"]["models"] == ["dubins", "reeds_shepp"]
+    assert "models" not in doc["rrt"]  # every robot model
 
 
 def test_the_refusal_reads_in_czech() -> None:
