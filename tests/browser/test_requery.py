@@ -7,6 +7,8 @@ from pathlib import Path
 
 import pytest
 
+from .conftest import Applet
+
 pytestmark = pytest.mark.timeout(180)
 
 SHOTS = Path(__file__).resolve().parents[2] / "docs" / "screenshots"
@@ -120,3 +122,44 @@ def test_a_long_query_gives_way_to_newer_poses(applet, tmp_path):
     got = applet.get("requery")
     assert got["stopped"] >= 1 and got["cancels"] >= got["stopped"] and got["kept"]
     assert got["saved"]["status"] == "no_path" and "time limit" in applet.get("statusText")
+
+
+@pytest.fixture(scope="module")
+def forgetful_server(tmp_path_factory):  # type: ignore[no-untyped-def]
+    """A second live server, keeping roadmaps for 2 s without a query."""
+    import threading
+    import time
+
+    import uvicorn
+
+    from pathviz.web.app import create_app
+    from pathviz.web.settings import Settings
+
+    settings = Settings(db_path=tmp_path_factory.mktemp("db") / "pathviz.db", roadmap_idle_s=2.0)
+    server = uvicorn.Server(uvicorn.Config(create_app(settings), host="127.0.0.1", port=0,
+                                           log_level="warning", lifespan="off"))
+    thread = threading.Thread(target=server.run, name="forgetful-server", daemon=True)
+    thread.start()
+    deadline = time.monotonic() + 15
+    while not server.started and time.monotonic() < deadline:
+        time.sleep(0.02)
+    yield f"http://127.0.0.1:{server.servers[0].sockets[0].getsockname()[1]}"
+    server.should_exit = True
+    thread.join(timeout=10)
+
+
+def test_a_roadmap_the_server_forgets_is_said_and_edits_discard_again(browser_context,
+                                                                      forgetful_server):
+    applet = Applet(browser_context.new_page(), forgetful_server).open()
+    applet.open_example("maze_holonomic")
+    applet.choose_planner("prm")
+    applet.set_speed(None)
+    applet.command("run")
+    applet.wait("p.mode === 'done' && p.requery.kept", timeout=60_000)
+    applet.wait("!p.requery.kept", timeout=10_000)
+    assert applet.get("message.text") == ("the roadmap is no longer kept (not queried for 2 s): "
+                                          "edits discard the run")
+    goal = applet.get("scenario.goal")
+    applet.drag_world((goal[0], goal[1]), (36.0, 20.0))
+    applet.wait("p.mode === 'idle' && p.received === 0")
+    assert not applet.errors
