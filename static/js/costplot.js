@@ -6,6 +6,8 @@ import { lang, t } from "./strings.js";
 
 const SVG = "http://www.w3.org/2000/svg";
 const W = 168, H = 40, PAD = 3;
+/** The plot's size in CSS pixels and the margin inside it. */
+export const SIZE = Object.freeze({ width: W, height: H, pad: PAD });
 
 const fmt = (v, d = 2) => {
   const s = Number(v).toFixed(d);
@@ -64,7 +66,7 @@ export class CostPlot {
     if (!shown) { this.key = null; return; }
     const imp = run.improvements;
     const done = run.finished && run.cursor === run.events.length ? run.finished.stats.elapsed_s : 0;
-    const key = `${run.revision}|${imp.length}|${done}`;
+    const key = `${run.revision}|${imp.length}|${done}|${Boolean(run.solution)}`;
     if (key === this.key && this.run === run) return;
     this.key = key;
     this.run = run;
@@ -76,9 +78,14 @@ export class CostPlot {
     }
     const first = imp[0], last = imp.at(-1);
     const vars = { cost: fmt(last.cost), time: fmt(last.elapsed_s), n: imp.length, first: fmt(first.cost), first_time: fmt(first.elapsed_s) };
-    this.value.textContent = t("cost.value", `${vars.cost} at ${vars.time} s (${imp.length} improvements)`, vars);
-    this.svg.setAttribute("aria-label", t("cost.label",
-      `Best path cost against computing time: ${imp.length} improvements, from ${vars.first} at ${vars.first_time} s to ${vars.cost} at ${vars.time} s`, vars));
+    let text = t("cost.value", `${vars.cost} at ${vars.time} s (${imp.length} improvements)`, vars);
+    // The path the run returns is shortcut afterwards, so it can be cheaper than the tree's best.
+    const sol = run.solution;
+    if (sol && sol.cost < last.cost - 1e-9) text += t("cost.shortcut", `; ${fmt(sol.cost)} after shortcutting`, { cost: fmt(sol.cost) });
+    this.value.textContent = text;
+    this.svg.setAttribute("aria-label", imp.length === 1
+      ? t("cost.label_one", `Best path cost against computing time: the first path, ${vars.cost} at ${vars.time} s`, vars)
+      : t("cost.label", `Best path cost against computing time: ${imp.length} improvements, from ${vars.first} at ${vars.first_time} s to ${vars.cost} at ${vars.time} s`, vars));
     const { d, dots } = stepCurve(imp, done);
     const axes = svgEl("path", { d: `M${PAD},${PAD}V${H - PAD}H${W - PAD}`, fill: "none", stroke: "#bbb" });
     const curve = svgEl("path", { d, fill: "none", stroke: "#009E73", "stroke-width": 2 });

@@ -46,6 +46,8 @@ const STRINGS = {
     "cost.value": "{cost} v čase {time} s (zlepšení: {n})",
     "cost.label": "Cena nejlepší cesty v závislosti na výpočetním čase: zlepšení {n}, z {first} v čase {first_time} s na {cost} v čase {time} s",
     "cost.label_none": "Cena nejlepší cesty v závislosti na výpočetním čase: zatím bez cesty",
+    "cost.label_one": "Cena nejlepší cesty v závislosti na výpočetním čase: první cesta, {cost} v čase {time} s",
+    "cost.shortcut": "; po zkrácení {cost}",
     "ev.rewire": "uzel {id} přepojen: přes nového rodiče {parent} je on i jeho podstrom levnější o {saved}",
     "ev.improved": "cesta zlepšena v iteraci {iteration}: cena {cost}, délka {length} m, uzlů: {nodes}, po {time} s výpočtu",
     // sidebar

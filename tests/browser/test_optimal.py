@@ -3,11 +3,14 @@ after seeking), the cost-against-time plot of its improvements, and PRM* and KPI
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from .conftest import Applet
 from .pages import module_applet
@@ -100,6 +103,10 @@ def test_rrt_star_rewires_its_edges_and_plots_the_cost(page):
     assert shown["text"].startswith(f"{last['cost']:.2f} at {last['elapsed_s']:.2f} s")
     assert f"{len(improved)} improvements" in shown["label"]
     assert f"to {last['cost']:.2f} at {last['elapsed_s']:.2f} s" in shown["label"]
+    shortcut = page.get("events.find((e) => e.type === 'solution').cost")
+    assert shortcut <= last["cost"] + 1e-9  # the returned path is the best one, shortened
+    if shortcut < last["cost"] - 1e-9:
+        assert shown["text"].endswith(f"; {shortcut:.2f} after shortcutting")
 
     # The live picture of the layer equals the one rebuilt by seeking back and forth.
     page.page.evaluate("() => { window.__layerBefore = window.pathviz.layerAlpha(); }")
@@ -129,3 +136,43 @@ def test_prm_star_and_kpiece_run_and_draw(page):
     assert len(page.get("edgeItems")) == page.get("counts.nodes") - 1 > 10
     assert page.get("layerEdges") == 2 * page.get("counts.nodes") - 1  # nodes and edges drawn
     assert plot(page)["hidden"]  # KPIECE sends no improvements: no plot
+
+
+# Strictly falling costs at rising computing times, as an anytime planner reports them.
+runs = st.lists(st.tuples(st.floats(0.0, 30.0), st.floats(0.01, 1e4)), min_size=1, max_size=30)
+
+
+@settings(max_examples=40, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(steps=runs, tail=st.floats(0.0, 5.0))
+def test_the_step_curve_visits_every_improvement_in_the_plot(page, steps, tail):
+    times = sorted(t for t, _ in steps)
+    costs = sorted({c for _, c in steps}, reverse=True)[: len(times)]
+    times = times[: len(costs)]
+    imp = [{"elapsed_s": t, "cost": c} for t, c in zip(times, costs, strict=True)]
+    t_end = times[-1] + tail
+    out = page.page.evaluate("""async ([imp, tEnd]) => {
+        const m = await import("/static/js/costplot.js");
+        return { ...m.stepCurve(imp, tEnd), size: m.SIZE };
+    }""", [imp, t_end])
+    size, dots = out["size"], out["dots"]
+    pad, w, h = size["pad"], size["width"], size["height"]
+    assert all(pad - 1e-9 <= x <= w - pad + 1e-9 and pad - 1e-9 <= y <= h - pad + 1e-9
+               for x, y in dots)
+    xs, ys = [x for x, _ in dots], [y for _, y in dots]
+    assert xs == sorted(xs)
+    assert all(a < b for a, b in zip(ys, ys[1:], strict=False))  # cheaper is lower
+    span = max(t_end, times[-1], 1e-9)
+    assert all(x == pytest.approx(pad + t / span * (w - 2 * pad), abs=1e-6)
+               for x, t in zip(xs, times, strict=True))
+    if len(dots) > 1:
+        assert ys[0] == pytest.approx(pad) and ys[-1] == pytest.approx(h - pad)
+    # The path: from the first improvement, along to each next one's time, down to its cost, and
+    # along to the end of the time axis (numbers written to 0.1 px).
+    d = out["d"]
+    cmds = [(m[0], float(m[1:].split(",")[0])) for m in re.findall(r"[MHV][-\d.,]+", d)]
+    want = [("M", xs[0])] + [c for x, y in dots[1:] for c in (("H", x), ("V", y))]
+    want.append(("H", w - pad))
+    assert [c for c, _ in cmds] == [c for c, _ in want]
+    assert all(v == pytest.approx(u, abs=0.051) for (_, v), (_, u) in zip(cmds, want, strict=True))
+    assert float(d.split(",")[1].split("H")[0]) == pytest.approx(ys[0], abs=0.051)
