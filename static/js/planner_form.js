@@ -28,11 +28,19 @@ export function withCaps(planners, caps = {}) {
   }));
 }
 
-/** Defaults of `planner` overridden by the values in `params` that it declares. */
+/**
+ * Defaults of `planner` overridden by the values in `params` that it declares and accepts: a value
+ * outside its range (another planner's parameter of the same name, e.g. a cell size) is not kept.
+ */
 export function paramsFor(planner, params = {}) {
   const out = {};
-  for (const p of planner.params) out[p.name] = p.name in params ? params[p.name] : p.default;
+  for (const p of planner.params) out[p.name] = p.name in params && accepts(p, params[p.name]) ? params[p.name] : p.default;
   return out;
+}
+
+function accepts(p, v) {
+  if (typeof v !== "number") return true;
+  return (p.min === null || p.min === undefined || v >= p.min) && (p.max === null || p.max === undefined || v <= p.max);
 }
 
 export class PlannerForm {

@@ -130,6 +130,7 @@ def test_form_ranges_are_this_servers_caps(applet):
                 hint = field(applet, "planner", p["name"]).locator(".hint")
                 shown = cap if isinstance(cap, int) else f"{cap:g}"
                 expect(hint).to_have_text(f"{p['min']:g} … {shown}")
+    applet.choose_planner("rrt-connect")  # the page is shared: leave it on a planner for any robot
 
 
 def test_bounds_with_max_below_min_are_refused_visibly(applet):
