@@ -115,6 +115,19 @@ def write_config(tree: Path, work: Path, name: str, cfg: dict[str, Any], timeout
     return path
 
 
+def stop_tests(tree: Path) -> None:
+    """Stop the test run of the mutant in progress: cosmic-ray starts it in a session of its own,
+    so it outlives the stopped cosmic-ray (and would go on testing a restored tree)."""
+    mine = f"pytest\0{{}}\0--tree\0{tree}\0"
+    for proc in Path("/proc").glob("[0-9]*"):
+        try:
+            cmd = (proc / "cmdline").read_bytes().decode(errors="replace")
+            if any(mine.format(g) in cmd for g in config(tree)["groups"]):
+                os.killpg(os.getpgid(int(proc.name)), 15)
+        except (OSError, ProcessLookupError):
+            continue
+
+
 def cosmic(*args: str, cwd: Path, timeout: float | None = None,
            restore: list[str] | None = None) -> int:
     """Run a cosmic-ray command; stopped after ``timeout``, the ``restore`` files are put back
@@ -127,6 +140,7 @@ def cosmic(*args: str, cwd: Path, timeout: float | None = None,
     except subprocess.TimeoutExpired:
         os.killpg(proc.pid, 15)
         proc.wait()
+        stop_tests(cwd)
         return -1
     finally:
         for p, text in saved.items():

@@ -56,6 +56,11 @@ EQUIVALENT: dict[tuple[str, int, int, str, str], str] = {
      "xbf * (2.0 - cu) - yb * sq, zn, 1.0, 1.0, -pf, c, -sf, 1.0, -2.0 * u,"):
         "ts = 2 for word 5 only halves the tolerance of its first arc's sign tests: the word is"
         " dropped when that arc is within 1e-12 rad of 0, where C C | C (words 2, 3) is as long",
+    ("src/pathviz/steering/_rs_words.py", 303, 43, "core/ReplaceComparisonOperator_LtE_Is",
+     "if abs(y) <= EPS and abs(wrap_pi(phi)) <= EPS:"):
+        "(numba compiles `is` on floats as ==) the general solver then reaches a goal on the"
+        " start's line with the same single straight (20 goals ahead and behind compared); goals"
+        " within 1e-12 of that line get arcs of that size",
     ("src/pathviz/steering/_rs_words.py", 318, 15, "core/ReplaceUnaryOperator_USub_Invert",
      "st = (low, -1, 0.0, 0.0, 0.0)"):
         "the stand-in's code is only read by `st[1] >= 0` (the word solvers compare st[0]):"
