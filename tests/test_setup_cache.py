@@ -128,3 +128,17 @@ def test_the_cli_and_the_library_share_the_cache(capsys):
     again = json.loads(capsys.readouterr().out)
     assert SETUP_CACHE.stats().hits >= hits + 2
     assert first["solution"] == again["solution"]
+
+
+def test_threads_asking_at_once_get_equal_setups_and_one_entry():
+    from concurrent.futures import ThreadPoolExecutor
+
+    cache = SetupCache()
+    with ThreadPoolExecutor(6) as pool:
+        got = list(pool.map(lambda _: checker(cache), range(12)))
+    s = cache.stats()
+    assert s.entries == 1 and s.hits + s.misses == 12
+    kept = got[-1].setup
+    for c in got:
+        assert np.array_equal(c.safe, kept.safe) and np.array_equal(c.doomed, kept.doomed)
+        assert c.compiled
