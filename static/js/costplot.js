@@ -2,6 +2,7 @@
 // event applied so far is a step down, drawn as a small SVG in the statistics, with the current
 // value in words beside it and in the plot's ARIA label. Hidden for runs that send no "improved".
 
+import { OKABE_ITO } from "./palette.js";
 import { lang, t } from "./strings.js";
 
 const SVG = "http://www.w3.org/2000/svg";
@@ -52,8 +53,6 @@ export class CostPlot {
     this.value = document.createElement("span");
     this.value.dataset.stat = "best_cost";
     this.svg = svgEl("svg", { width: W, height: H, viewBox: `0 0 ${W} ${H}`, role: "img" });
-    this.svg.style.verticalAlign = "middle";
-    this.svg.style.marginLeft = "0.4rem";
     dd.append(this.value, this.svg);
     this.box.append(dt, dd);
     stats.append(this.box);
@@ -88,8 +87,8 @@ export class CostPlot {
       : t("cost.label", `Best path cost against computing time: ${imp.length} improvements, from ${vars.first} at ${vars.first_time} s to ${vars.cost} at ${vars.time} s`, vars));
     const { d, dots } = stepCurve(imp, done);
     const axes = svgEl("path", { d: `M${PAD},${PAD}V${H - PAD}H${W - PAD}`, fill: "none", stroke: "#bbb" });
-    const curve = svgEl("path", { d, fill: "none", stroke: "#009E73", "stroke-width": 2 });
-    const marks = dots.map(([cx, cy]) => svgEl("circle", { cx: cx.toFixed(1), cy: cy.toFixed(1), r: 2.2, fill: "#000" }));
+    const curve = svgEl("path", { d, fill: "none", stroke: OKABE_ITO.green, "stroke-width": 2 });
+    const marks = dots.map(([cx, cy]) => svgEl("circle", { cx: cx.toFixed(1), cy: cy.toFixed(1), r: 2.2, fill: OKABE_ITO.black }));
     this.svg.replaceChildren(axes, curve, ...marks);
   }
 }

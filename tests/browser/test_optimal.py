@@ -74,7 +74,7 @@ def edges(applet: Applet, k: int, rewire: bool = True) -> dict[str, int]:
 def plot(applet: Applet) -> dict[str, Any]:
     return applet.page.evaluate("""() => {
         const box = document.getElementById("costplot"), svg = box.querySelector("svg");
-        return { hidden: box.hidden, label: svg.getAttribute("aria-label"),
+        return { hidden: box.hidden, shown: box.checkVisibility(), label: svg.getAttribute("aria-label"),
                  role: svg.getAttribute("role"),
                  text: box.querySelector("[data-stat=best_cost]").textContent,
                  dots: [...svg.querySelectorAll("circle")].map((c) => [+c.getAttribute("cx"),
@@ -95,7 +95,7 @@ def test_rrt_star_rewires_its_edges_and_plots_the_cost(page):
     assert edges(page, len(types), rewire=False)["differ"] > 20  # rewires replaced edges
 
     shown = plot(page)
-    assert not shown["hidden"] and shown["role"] == "img"
+    assert not shown["hidden"] and shown["shown"] and shown["role"] == "img"
     assert len(shown["dots"]) == len(improved)
     xs, ys = zip(*shown["dots"], strict=True)
     assert list(xs) == sorted(xs) and list(ys) == sorted(ys)  # later and cheaper (y points down)
@@ -135,7 +135,7 @@ def test_prm_star_and_kpiece_run_and_draw(page):
     run(page, "kpiece", "maze_holonomic")
     assert len(page.get("edgeItems")) == page.get("counts.nodes") - 1 > 10
     assert page.get("layerEdges") == 2 * page.get("counts.nodes") - 1  # nodes and edges drawn
-    assert plot(page)["hidden"]  # KPIECE sends no improvements: no plot
+    assert plot(page)["hidden"] and not plot(page)["shown"]  # KPIECE sends no improvements
 
 
 # Strictly falling costs at rising computing times, as an anytime planner reports them.
