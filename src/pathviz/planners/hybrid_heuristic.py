@@ -55,23 +55,33 @@ def reference_radius(footprint: NDArray[np.float64]) -> float:
     return dist if inside else 0.0
 
 
-def _clearance(xs: NDArray, ys: NDArray, bounds: NDArray,
-               obstacles: list[NDArray[np.float64]]) -> NDArray[np.float64]:
-    """Distance from each point (x, y grids) to the bounds' edge and the obstacles (<= 0 in one)."""
+def _open_cells(xs: NDArray, ys: NDArray, bounds: NDArray, obstacles: list[NDArray[np.float64]],
+                least: float) -> NDArray[np.bool_]:
+    """Cells whose centre (x, y grids) has a clearance of at least ``least`` from the bounds'
+    edge and every obstacle (negative inside one); each obstacle is measured only over the
+    cells its bounding box grown by ``least`` covers."""
     gx, gy = np.meshgrid(xs, ys, indexing="ij")
-    out = np.minimum(np.minimum(gx - bounds[0], bounds[2] - gx),
-                     np.minimum(gy - bounds[1], bounds[3] - gy))
+    edge = np.minimum(np.minimum(gx - bounds[0], bounds[2] - gx),
+                      np.minimum(gy - bounds[1], bounds[3] - gy))
+    out = edge >= least
+    reach = max(least, 0.0)
     for poly in obstacles:
-        best = np.full(gx.shape, np.inf)
-        inside = np.zeros(gx.shape, dtype=bool)
+        lo, hi = poly.min(axis=0) - reach, poly.max(axis=0) + reach
+        i0, i1 = np.searchsorted(xs, lo[0]), np.searchsorted(xs, hi[0], side="right")
+        j0, j1 = np.searchsorted(ys, lo[1]), np.searchsorted(ys, hi[1], side="right")
+        if i0 >= i1 or j0 >= j1:
+            continue
+        px, py = gx[i0:i1, j0:j1], gy[i0:i1, j0:j1]
+        best = np.full(px.shape, np.inf)
+        inside = np.zeros(px.shape, dtype=bool)
         for (ax, ay), (bx, by) in zip(poly, np.roll(poly, -1, axis=0), strict=True):
             ex, ey = bx - ax, by - ay
-            t = np.clip(((gx - ax) * ex + (gy - ay) * ey) / max(ex * ex + ey * ey, 1e-300), 0, 1)
-            best = np.minimum(best, np.hypot(gx - ax - t * ex, gy - ay - t * ey))
+            t = np.clip(((px - ax) * ex + (py - ay) * ey) / max(ex * ex + ey * ey, 1e-300), 0, 1)
+            best = np.minimum(best, np.hypot(px - ax - t * ex, py - ay - t * ey))
             if ay != by:
-                crosses = (ay > gy) != (by > gy)
-                inside ^= crosses & (ax + (gy - ay) * ex / ey > gx)
-        out = np.minimum(out, np.where(inside, -best, best))
+                crosses = (ay > py) != (by > py)
+                inside ^= crosses & (ax + (py - ay) * ex / ey > px)
+        out[i0:i1, j0:j1] &= np.where(inside, -best, best) >= least
     return out
 
 
@@ -92,7 +102,7 @@ class DistanceGrid:
             return
         xs = b[0] + (np.arange(self.nx) + 0.5) * c
         ys = b[1] + (np.arange(self.ny) + 0.5) * c
-        open_ = _clearance(xs, ys, b, obstacles) >= rho - c * math.sqrt(0.5)
+        open_ = _open_cells(xs, ys, b, obstacles, rho - c * math.sqrt(0.5))
         self.values = _search(open_, c, self.index(goal), self.goal, b)
 
     def index(self, pose: NDArray[np.float64]) -> tuple[int, int]:
