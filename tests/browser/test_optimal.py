@@ -49,7 +49,9 @@ LAYER_DIFF = """() => {
 
 @pytest.fixture(scope="module")
 def page(chromium: Any, live_server: str) -> Iterator[Applet]:
-    yield from module_applet(chromium, live_server)
+    # The guided start stays closed, as after a first visit: the screenshot shows the run.
+    yield from module_applet(chromium, live_server,
+                             "localStorage.setItem('pathviz.tour.v1', 'done');")
 
 
 def run(applet: Applet, planner: str, example: str) -> None:
