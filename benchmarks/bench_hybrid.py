@@ -33,30 +33,28 @@ CARS = ("dubins", "reeds_shepp")
 
 def hybrid(sc, repeats: int, limit: float) -> tuple[Runs, set[float]]:  # type: ignore[no-untyped-def]
     """Hybrid A* ``repeats`` times (the seed changes nothing) and the path lengths it found."""
-    r, lengths = Runs(), set()
+    r = Runs()
     for seed in range(repeats):
-        ok, bad, total, alone, length = run_pathviz(sc, "hybrid-astar", seed, limit)
-        r.solved += ok
-        r.invalid += bad
-        r.times.append(total if ok else limit)
-        r.plan.append(alone if ok else limit)
-        if ok:
-            r.lengths.append(length)
-            lengths.add(round(length, 9))
-    return r, lengths
+        record(r, run_pathviz(sc, "hybrid-astar", seed, limit), limit)
+    return r, {round(x, 9) for x in r.lengths}
+
+
+def record(r: Runs, run: tuple[bool, bool, float, float, float], limit: float) -> None:
+    """Add one pathviz run (as :func:`bench_ompl.run_pathviz` gives it) to ``r``."""
+    ok, bad, total, alone, length = run
+    r.solved += ok
+    r.invalid += bad
+    r.times.append(total if ok else limit)
+    r.plan.append(alone if ok else limit)
+    if ok:
+        r.lengths.append(length)
 
 
 def seeded(sc, om: OmplScene, seeds: int, limit: float) -> tuple[Runs, Runs]:  # type: ignore[no-untyped-def]
     """pathviz's RRT-Connect and OMPL's RRTConnect, one run per seed each."""
     pv, ompl = Runs(), Runs()
     for seed in range(seeds):
-        ok, bad, total, alone, length = run_pathviz(sc, "rrt-connect", seed, limit)
-        pv.solved += ok
-        pv.invalid += bad
-        pv.times.append(total if ok else limit)
-        pv.plan.append(alone if ok else limit)
-        if ok:
-            pv.lengths.append(length)
+        record(pv, run_pathviz(sc, "rrt-connect", seed, limit), limit)
         ok, bad, _, solve, olength = om.solve("RRTConnect", seed, limit)
         ompl.solved += ok
         ompl.invalid += bad
