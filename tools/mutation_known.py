@@ -73,6 +73,20 @@ EQUIVALENT: dict[tuple[str, int, int, str, str], str] = {
      '"name": "warm-up", "bounds": [0, 0, 10, 10], '
      '"obstacles": [[[4, 4], [6, 4], [6, 6], [4, 6]]],'):
         "the warm-up scene only makes numba compile the kernels; another obstacle still plans",
+    ("src/pathviz/run.py", 140, 84, "core/NumberReplacer",
+     '"name": "warm-up", "bounds": [0, 0, 10, 10], '
+     '"obstacles": [[[4, 4], [6, 4], [6, 6], [4, 6]]],'):
+        "the warm-up scene only makes numba compile the kernels; a skewed obstacle still plans",
+    ("src/pathviz/run.py", 140, 89, "core/NumberReplacer",
+     '"name": "warm-up", "bounds": [0, 0, 10, 10], '
+     '"obstacles": [[[4, 4], [6, 4], [6, 6], [4, 6]]],'):
+        "the warm-up scene only makes numba compile the kernels; a skewed obstacle still plans",
+    ("src/pathviz/run.py", 141, 17, "core/NumberReplacer",
+     '"start": [1, 1, 0], "goal": [9, 9, 0],'):
+        "the warm-up scene only makes numba compile the kernels; another free start still plans",
+    ("src/pathviz/web/playback.py", 64, 26, "core/NumberReplacer", "self.next_frame = 0.0"):
+        "next_frame is a perf_counter time (seconds since boot): 0 and -1 are both past, so the"
+        " first frame goes at once either way",
 }
 
 # Survivors left alive on purpose (they count as survived), with the reason.

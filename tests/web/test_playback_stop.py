@@ -1,0 +1,48 @@
+"""A new plan on a connection stops the old run: it waits for it at most the grace time and a
+second, then drops it (a run that never ends must not hold the connection or raise)."""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import time
+from concurrent.futures import ThreadPoolExecutor
+from types import SimpleNamespace
+
+from pathviz.web.playback import StreamRun
+from pathviz.web.settings import Settings
+
+
+def test_stop_gives_up_on_a_run_that_does_not_end_and_abandons_it():
+    calls: list[str] = []
+
+    async def go() -> tuple[float, bool, bool]:
+        never = asyncio.Event()
+
+        async def blocked(*_args: object) -> None:
+            await never.wait()  # a planner that does not start, a client that does not read
+
+        async def on_error(*_args: object, **_kw: object) -> None:
+            calls.append("error")
+
+        pump = SimpleNamespace(start=lambda: calls.append("start"),
+                               cancel=lambda: calls.append("cancel"),
+                               abandon=lambda: calls.append("abandon"),
+                               get=blocked, release_slot=lambda: None)
+        run = StreamRun(1, pump, "rrt", 0, asyncio.Lock(), blocked,  # type: ignore[arg-type]
+                        Settings(cancel_grace_s=0.05), on_error)
+        run.start()
+        t0 = time.perf_counter()
+        await run.stop()
+        took = time.perf_counter() - t0
+        assert run.task is not None
+        with contextlib.suppress(asyncio.CancelledError):
+            await run.task
+        return took, run.task.cancelled(), run.done
+
+    # in a thread of its own: other tests (the browser ones) may leave a loop running in this one
+    with ThreadPoolExecutor(1) as pool:
+        took, cancelled, done = pool.submit(lambda: asyncio.run(go())).result()
+    assert calls[:2] == ["start", "cancel"] and "abandon" in calls and "error" not in calls
+    assert cancelled and done
+    assert took < 30.0                             # the grace time and a second, not forever
