@@ -76,8 +76,8 @@ def edges(applet: Applet, k: int, rewire: bool = True) -> dict[str, int]:
 def plot(applet: Applet) -> dict[str, Any]:
     return applet.page.evaluate("""() => {
         const box = document.getElementById("costplot"), svg = box.querySelector("svg");
-        return { hidden: box.hidden, shown: box.checkVisibility(), label: svg.getAttribute("aria-label"),
-                 role: svg.getAttribute("role"),
+        return { hidden: box.hidden, shown: box.checkVisibility(),
+                 label: svg.getAttribute("aria-label"), role: svg.getAttribute("role"),
                  text: box.querySelector("[data-stat=best_cost]").textContent,
                  dots: [...svg.querySelectorAll("circle")].map((c) => [+c.getAttribute("cx"),
                                                                       +c.getAttribute("cy")]) };
@@ -138,6 +138,28 @@ def test_prm_star_and_kpiece_run_and_draw(page):
     assert len(page.get("edgeItems")) == page.get("counts.nodes") - 1 > 10
     assert page.get("layerEdges") == 2 * page.get("counts.nodes") - 1  # nodes and edges drawn
     assert plot(page)["hidden"] and not plot(page)["shown"]  # KPIECE sends no improvements
+
+
+def test_the_plot_and_the_narration_in_czech(page):
+    page.open("/cs/")
+    page.page.select_option("#example", "open_holonomic")
+    page.command("openExample")
+    page.wait("p.scenario.name === 'open_holonomic' && p.validation !== null")
+    page.choose_planner("rrt-star")
+    page.set_speed(None)
+    page.command("run")
+    page.wait("p.mode === 'done' && p.layerComplete", timeout=90_000)
+    assert page.page.locator("#costplot dt").inner_text() == "nejlepší cena cesty"
+    shown = plot(page)
+    assert shown["shown"] and re.fullmatch(
+        r"\d+,\d\d v čase \d+,\d\d s \(zlepšení: \d+\)(; po zkrácení \d+,\d\d)?", shown["text"])
+    assert shown["label"].startswith("Cena nejlepší cesty v závislosti na výpočetním čase: ")
+    types = page.get("events.map((e) => e.type)")
+    seek(page, types.index("rewire") + 1)
+    assert re.match(r"uzel \d+ přepojen: přes nového rodiče \d+ ", page.get("statusText"))
+    seek(page, types.index("improved") + 1)
+    assert page.get("statusText").startswith("cesta zlepšena v iteraci ")
+    assert "první cesta" in plot(page)["label"]
 
 
 # Strictly falling costs at rising computing times, as an anytime planner reports them.
