@@ -51,7 +51,8 @@ function describeEn(ev, ctx) {
       return `${head}the motion from ${tree(ev.tree)} node ${ev.a}${to} ${what} at ${at(ev.where)}`;
     }
     case "expand":
-      return `EST expands node ${ev.id} of the ${tree(ev.tree)} (weight ${fmt(ev.weight, 3)})`;
+      // EST, KPIECE and Hybrid A* (the node popped from the open set; weight g / f)
+      return `expanding node ${ev.id} of the ${tree(ev.tree)} (weight ${fmt(ev.weight, 3)})`;
     case "connected":
       return `trees connected: start-tree node ${ev.a} reaches goal-tree node ${ev.b}`;
     case "solution":
@@ -94,7 +95,7 @@ function describeCs(ev, ctx) {
       return `${head}pohyb z uzlu ${ev.a} ${treeCs(ev.tree)}${to} ${obstacleCs(ev.obstacle)} v ${atCs(ev.where)}`;
     }
     case "expand":
-      return `EST rozšiřuje uzel ${ev.id} ${treeCs(ev.tree)} (váha ${decimal(ev.weight, 3)})`;
+      return `rozšiřuje se uzel ${ev.id} ${treeCs(ev.tree)} (váha ${decimal(ev.weight, 3)})`;
     case "connected":
       return `stromy propojeny: uzel ${ev.a} startovního stromu dosáhl uzlu ${ev.b} cílového stromu`;
     case "solution":
