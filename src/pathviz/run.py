@@ -20,7 +20,8 @@ from pathviz.reachability import reachability
 from pathviz.scenario import Scenario, ScenarioError, parse_scenario
 from pathviz.space import PlanningSpace
 
-__all__ = ["plan", "Setup", "setup", "collect", "Result", "get_planner", "warm_up"]
+__all__ = ["plan", "Setup", "setup", "collect", "Result", "get_planner", "check_applies",
+           "warm_up"]
 
 T = TypeVar("T")
 R = TypeVar("R")
@@ -45,6 +46,14 @@ def get_planner(name: str) -> type[Planner]:
         raise ScenarioError.at(["planner"], f"unknown planner {name!r} (known: {known})") from None
 
 
+def check_applies(cls: type[Planner], model: str) -> None:
+    """Refuse (at ``planner``) a planner that plans for some robot models only, not ``model``."""
+    models = getattr(cls, "models", None)  # None: every model
+    if models is not None and model not in models:
+        raise ScenarioError.at(["planner"], f"{cls.label} plans only for the robot models "
+                               f"{', '.join(models)}, not for {model}")
+
+
 def _check_pose(space: PlanningSpace, pose: np.ndarray, field_name: str) -> None:
     hit = space.checker.first_collision(pose[None, :])
     if hit is not None:
@@ -66,10 +75,7 @@ def setup(scenario: Scenario, planner: str = "rrt-connect", params: Mapping[str,
 def _setup(scenario: Scenario, planner: str, params: Mapping[str, Any] | None, seed: int,
            term: Termination | None) -> Setup:
     cls = get_planner(planner)
-    models = getattr(cls, "models", None)  # the robot models it plans for (None: every one)
-    if models is not None and scenario.robot.model not in models:
-        raise ScenarioError.at(["planner"], f"{cls.label} plans only for the robot models "
-                               f"{', '.join(models)}, not for {scenario.robot.model}")
+    check_applies(cls, scenario.robot.model)
     values = resolve(cls.params, params)
     model = build_model(scenario.robot)
     checker = CollisionChecker(scenario.bounds, scenario.obstacles, model.place, model.rho,

@@ -97,6 +97,8 @@ BAD: list[tuple[dict[str, Any], int, list[Any], str]] = [
      "unknown planner"),
     ({"planners": [{"planner": "rrt"}, {"planner": "rrt", "params": {"range": 2}}],
       "seeds": [1]}, 422, ["planners", 1, "planner"], "listed twice"),
+    ({"planners": [{"planner": "rrt"}, {"planner": "hybrid-astar"}], "seeds": [1]}, 422,
+     ["planners", 1, "planner"], "plans only for the robot models dubins, reeds_shepp"),
     ({"planners": [{"planner": "rrt", "params": {"range": -5}}], "seeds": [1]}, 422,
      ["planners", 0, "params", "range"], "at least"),
     ({"planners": [{"planner": "rrt", "params": {"goal_bais": 0.1}}], "seeds": [1]}, 422,

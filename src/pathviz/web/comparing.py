@@ -13,7 +13,7 @@ from pathviz.compare import Comparison, Entry, compare, summarize
 from pathviz.events import Event
 from pathviz.params import resolve
 from pathviz.problem import Termination
-from pathviz.run import get_planner, setup
+from pathviz.run import check_applies, get_planner, setup
 from pathviz.scenario import Scenario, ScenarioError, parse_scenario
 from pathviz.web.gate import ComputeGate
 from pathviz.web.limits import capped_params
@@ -128,6 +128,7 @@ def prepare_compare(body: CompareRequest, settings: Settings) -> CompareJob:
     for i, choice in enumerate(body.planners):
         try:
             cls = get_planner(choice.planner)
+            check_applies(cls, scenario.robot.model)
             params = capped_params(cls, choice.params, settings, settings.request_timeout_s)
             shown.append(resolve(cls.params, params))
         except ScenarioError as exc:
