@@ -118,7 +118,8 @@ def test_the_guided_start_in_czech_links_czech_lessons(chromium, live_server):
         assert text.startswith("Nakreslete překážky")
         assert "Průvodce" in a.page.inner_text("#tour h2")
         # Each panel of the side bar links its lesson, in Czech.
-        hrefs = a.page.eval_on_selector_all(".sidebar details .learn a", "ls => ls.map(l => l.href)")
+        hrefs = a.page.eval_on_selector_all(".sidebar details .learn a",
+                                            "ls => ls.map(l => l.href)")
         assert len(hrefs) == 3 and all("/cs/tutorials/" in h for h in hrefs), hrefs
 
 
