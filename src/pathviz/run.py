@@ -130,7 +130,7 @@ def run_setup(s: Setup) -> Iterator[Event]:
         yield Finished(Status.STOPPED, stats, p.stop or "stopped by request")
     else:
         yield Finished(Status.NO_PATH, stats, f"no path found: {p.stop or 'search exhausted'}; "
-                       + NOT_A_PROOF)
+                       + getattr(p, "not_a_proof", NOT_A_PROOF))
 
 
 def _computing(gen: Generator[T, None, R], term: Termination) -> Generator[T, None, R]:

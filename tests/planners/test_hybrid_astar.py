@@ -86,7 +86,10 @@ def test_events_stream_the_open_and_closed_sets() -> None:
 def test_a_walled_in_dubins_car_ends_when_the_lattice_is_exhausted() -> None:
     _, events = run(load_example("dead_end_uturn_dubins"))
     assert events[-1].status is Status.NO_PATH
-    assert "every lattice cell" in events[-1].reason
+    assert events[-1].reason == (
+        "no path found: every lattice cell the car can reach was expanded; a lattice search that "
+        "finds no path has not shown that none exists (smaller cells, a shorter step or more "
+        "steering values may find one)")
     assert not any(isinstance(e, SolutionFound) for e in events)
 
 

@@ -58,6 +58,8 @@ class HybridAStar(Planner):
     summary = ("A* over a grid of positions and headings, expanded by steering arcs the car can "
                "drive and finished by the exact Dubins or Reeds-Shepp path to the goal.")
     models: ClassVar[tuple[str, ...]] = ("dubins", "reeds_shepp")  # the robots it plans for
+    not_a_proof = ("a lattice search that finds no path has not shown that none exists (smaller "
+                   "cells, a shorter step or more steering values may find one)")
     params = (
         Param("cell_size", float, 1.0, 0.05, 100.0, "Side of the lattice's position cells", "m"),
         Param("heading_bins", int, 36, 4, 720, "Heading cells of the lattice (a full turn)"),
