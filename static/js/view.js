@@ -87,8 +87,8 @@ export function paintBoundsAndGrid(ctx, cam, bounds) {
   ctx.textBaseline = "middle";
   for (let y = Math.ceil(y0 / labelStep) * labelStep; y <= y1 + 1e-9; y += labelStep) {
     const [, sy] = worldToScreen(cam, 0, y);
-    ctx.fillText(`${+y.toFixed(1)}`, Math.max(sx0 - 5, 24), sy);
+    ctx.fillText(`${+y.toFixed(1)}`, Math.max(sx0 - 5, 24 * STYLE.scale), sy);
   }
   ctx.textAlign = "left";
-  ctx.fillText("m", Math.max(sx0 - 18, 4), Math.min(sy1 + 10, cam.height - 8));
+  ctx.fillText("m", Math.max(sx0 - 18 * STYLE.scale, 4), Math.min(sy1 + 10 * STYLE.scale, cam.height - 8));
 }
