@@ -84,6 +84,9 @@ EQUIVALENT: dict[tuple[str, int, int, str, str], str] = {
     ("src/pathviz/run.py", 141, 17, "core/NumberReplacer",
      '"start": [1, 1, 0], "goal": [9, 9, 0],'):
         "the warm-up scene only makes numba compile the kernels; another free start still plans",
+    ("src/pathviz/run.py", 155, 63, "core/NumberReplacer",
+     'collect(run_setup(_setup(scenario, name, {"max_nodes": 60}, 0, None)))'):
+        "the warm-up runs only make numba compile the kernels; 61 nodes compile the same ones",
     ("src/pathviz/web/playback.py", 64, 26, "core/NumberReplacer", "self.next_frame = 0.0"):
         "next_frame is a perf_counter time (seconds since boot): 0 and -1 are both past, so the"
         " first frame goes at once either way",

@@ -1,5 +1,9 @@
-"""A new plan on a connection stops the old run: it waits for it at most the grace time and a
-second, then drops it (a run that never ends must not hold the connection or raise)."""
+"""How playback lets go of a run and holds back its planner.
+
+A new plan on a connection stops the old run: it waits for it at most the grace time and a
+second, then drops it (a run that never ends must not hold the connection or raise). And the
+sender takes from the worker's bounded queue only the events it is about to send.
+"""
 
 from __future__ import annotations
 
@@ -46,3 +50,16 @@ def test_stop_gives_up_on_a_run_that_does_not_end_and_abandons_it():
     assert calls[:2] == ["start", "cancel"] and "abandon" in calls and "error" not in calls
     assert cancelled and done
     assert took < 30.0                             # the grace time and a second, not forever
+
+
+def test_draining_takes_only_the_events_a_frame_wants():
+    """The queue's bound holds the planner back only if the sender leaves what it cannot send."""
+    queue = list(range(10))
+    run = SimpleNamespace(pending=[], finished=None, failed=None,
+                          pump=SimpleNamespace(get_nowait=lambda: queue.pop(0) if queue else None))
+    run._take = run.pending.append
+    StreamRun._drain(run, 3)                       # type: ignore[arg-type]
+    assert run.pending == [0, 1, 2] and queue == list(range(3, 10))
+    run.finished = {"type": "finished"}            # the last item came: nothing more is taken
+    StreamRun._drain(run, 8)                       # type: ignore[arg-type]
+    assert run.pending == [0, 1, 2] and len(queue) == 7
