@@ -268,13 +268,16 @@ def cmd_rerun(args: argparse.Namespace) -> int:
         check_sources(tree, name, meta, cfg["groups"][name])
         db = d / "session.sqlite"
         # known equivalent and accepted survivors are not run again
+        # (and the survivors of an earlier rerun that was stopped before it ran them)
         survivors = [r["job"] for r in results(work, name, tree)
-                     if r["state"] == "survived" and not r["equivalent"] and not r["accepted"]]
+                     if (r["state"] == "survived" and not r["equivalent"] and not r["accepted"])
+                     or (r["state"] == "pending" and r["was_survivor"])]
         con = sqlite3.connect(db)
         history = json.loads((d / "history.json").read_text()) if (d / "history.json").exists() \
             else {}
         for job in survivors:
-            history.setdefault(job, []).append("SURVIVED")
+            if job not in history:
+                history[job] = ["SURVIVED"]
         (d / "history.json").write_text(json.dumps(history, indent=1))
         con.executemany("delete from work_results where job_id = ?", [(j,) for j in survivors])
         # mutants not yet run stay for `run` (which resumes): parked while the survivors run
