@@ -65,6 +65,9 @@ EQUIVALENT: dict[tuple[str, int, int, str, str], str] = {
      "st = (low, -1, 0.0, 0.0, 0.0)"):
         "the stand-in's code is only read by `st[1] >= 0` (the word solvers compare st[0]):"
         " ~1 = -2 is as negative as -1",
+    ("src/pathviz/run.py", 28, 17, "core/ReplaceTrueWithFalse", "@dataclass(slots=True)"):
+        "Setup without __slots__ holds the same fields; only memory differs, and the refusal of"
+        " undeclared attributes, which nothing sets",
     ("src/pathviz/run.py", 140, 34, "core/NumberReplacer",
      '"name": "warm-up", "bounds": [0, 0, 10, 10], '
      '"obstacles": [[[4, 4], [6, 4], [6, 6], [4, 6]]],'):
@@ -73,6 +76,10 @@ EQUIVALENT: dict[tuple[str, int, int, str, str], str] = {
      '"name": "warm-up", "bounds": [0, 0, 10, 10], '
      '"obstacles": [[[4, 4], [6, 4], [6, 6], [4, 6]]],'):
         "the warm-up scene only makes numba compile the kernels; another obstacle still plans",
+    ("src/pathviz/run.py", 140, 81, "core/NumberReplacer",
+     '"name": "warm-up", "bounds": [0, 0, 10, 10], '
+     '"obstacles": [[[4, 4], [6, 4], [6, 6], [4, 6]]],'):
+        "the warm-up scene only makes numba compile the kernels; a skewed obstacle still plans",
     ("src/pathviz/run.py", 140, 84, "core/NumberReplacer",
      '"name": "warm-up", "bounds": [0, 0, 10, 10], '
      '"obstacles": [[[4, 4], [6, 4], [6, 6], [4, 6]]],'):
