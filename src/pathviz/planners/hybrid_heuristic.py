@@ -19,8 +19,9 @@ long as the distance from the mark's cell to ``g``. A Dijkstra search over open 
 edges (from every cell within ``K - 1`` of the goal's cell, started at its distance to ``g``)
 therefore gives each cell a value no larger than the length of any such curve from any point in
 it. It loses about ``1 / K`` of the distance and may jump blocked bands thinner than
-``(K - 1) c`` (still a lower bound); with ``K = 5`` and ``c = rho / 4`` the grown obstacles'
-bands, at least ``2 rho - c sqrt 2 > (K - 1) c`` wide, are not jumped. A cell the search
+``(K - 1) c`` (still a lower bound); with ``K = 8`` and ``c = rho / 7`` the grown obstacles'
+bands, at least ``2 rho - c sqrt 2 > (K - 1) c`` wide, are not jumped (unless the grid, at most
+250,000 cells, must be coarser). A cell the search
 cannot reach is ``inf``: no path to the goal passes there. Without such a disc (the reference
 point outside the footprint) the bound is 0.
 """
@@ -36,7 +37,7 @@ from numpy.typing import NDArray
 
 __all__ = ["DistanceGrid", "reference_radius"]
 
-RING = 5  # K above
+RING = 8  # K above
 _MAX_CELLS = 250_000
 
 
