@@ -10,6 +10,7 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import time
+from collections import deque
 from concurrent.futures import ThreadPoolExecutor
 from types import SimpleNamespace
 
@@ -63,3 +64,22 @@ def test_draining_takes_only_the_events_a_frame_wants():
     run.finished = {"type": "finished"}            # the last item came: nothing more is taken
     StreamRun._drain(run, 8)                       # type: ignore[arg-type]
     assert run.pending == [0, 1, 2] and len(queue) == 7
+
+
+def test_a_frame_refused_by_a_pause_reports_no_events_sent():
+    """Paused (or cancelled) while it waited for the socket, a frame sends nothing and says so:
+    the loop counts the events sent against a step and the speed's tokens."""
+    sent: list[str] = []
+
+    async def go() -> int:
+        async def send_text(text: str) -> None:
+            sent.append(text)
+
+        run = SimpleNamespace(lock=asyncio.Lock(), cancelling=False, step_left=0,
+                              pending=deque(["{}", "{}"]), send_text=send_text)
+        run._may_send = lambda: False              # a pause came meanwhile
+        return await StreamRun._send_frame(run, 2)  # type: ignore[arg-type]
+
+    with ThreadPoolExecutor(1) as pool:
+        assert pool.submit(lambda: asyncio.run(go())).result() == 0
+    assert sent == []
