@@ -17,12 +17,17 @@ grown obstacles are a little smaller than the true ones and the computed ``F`` a
 two parts apart in it are apart in the true ``F``. Each connected part is one region of a flood
 fill of the free space, found exactly: a gap narrower than ``2 r`` closes a region, a wider one
 does not (benchmarks/bench_reachability.py: under 2 ms on the bundled scenes, against some 80 ms
-for a grid flood fill at ``r / 6``).
+for a grid flood fill at ``r / 6``). The parts of a scene are kept for the scenes seen last
+(:data:`KEPT`), so a run on an unchanged scene, or a moved start or goal, asks only which part
+holds each pose.
 """
 
 from __future__ import annotations
 
+import hashlib
 import math
+import threading
+from collections import OrderedDict
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -35,6 +40,9 @@ __all__ = ["Disc", "Reachability", "inscribed_disc", "free_space", "reachability
 
 QUAD_SEGS = 8   # buffer vertices per quarter circle: the chords lie within 0.5 % of r inside
 _SHRINK = 1e-7  # the grown obstacles a hair smaller still: overlay rounding cannot close a gap
+KEPT = 16  # scenes whose free-space parts are remembered (least recently used dropped first)
+_kept: OrderedDict[bytes, list[shapely.Polygon]] = OrderedDict()
+_kept_lock = threading.Lock()
 
 @dataclass(frozen=True, slots=True)
 class Disc:
@@ -89,7 +97,30 @@ def inscribed_disc(footprint: NDArray[np.float64]) -> Disc:
 def free_space(bounds: Sequence[float], obstacles: Sequence[NDArray[np.float64]],
                radius: float) -> list[shapely.Polygon]:
     """The parts of the workspace where the centre of a free disc of ``radius`` (metres) can be,
-    slightly over-approximated (see the module's docstring); touching parts are merged."""
+    slightly over-approximated (see the module's docstring); touching parts are merged.
+
+    Remembered for the last :data:`KEPT` scenes, keyed by the exact coordinates and radius."""
+    h = hashlib.blake2b(np.asarray([*bounds, radius], dtype="<f8").tobytes(), digest_size=20)
+    for o in obstacles:
+        a = np.ascontiguousarray(o, dtype="<f8") + 0.0
+        h.update(str(a.shape).encode())
+        h.update(a.tobytes())
+    key = h.digest()
+    with _kept_lock:
+        parts = _kept.get(key)
+        if parts is not None:
+            _kept.move_to_end(key)
+            return parts
+    parts = _free_space(bounds, obstacles, radius)
+    with _kept_lock:
+        _kept[key] = parts
+        while len(_kept) > KEPT:
+            _kept.popitem(last=False)
+    return parts
+
+
+def _free_space(bounds: Sequence[float], obstacles: Sequence[NDArray[np.float64]],
+                radius: float) -> list[shapely.Polygon]:
     x0, y0, x1, y1 = (float(v) for v in bounds)
     if x1 - x0 <= 2 * radius or y1 - y0 <= 2 * radius:
         return []
