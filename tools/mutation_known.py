@@ -65,6 +65,18 @@ EQUIVALENT: dict[tuple[str, int, int, str, str], str] = {
      "st = (low, -1, 0.0, 0.0, 0.0)"):
         "the stand-in's code is only read by `st[1] >= 0` (the word solvers compare st[0]):"
         " ~1 = -2 is as negative as -1",
+    ("src/pathviz/steering/_rs_words.py", 191, 28, "core/ReplaceUnaryOperator_Delete_USub",
+     "-math.inf)"):
+        "best = +inf only adds the chord bound to words 0, 7 and 9, whose rest + lbd is already"
+        " their exact length (no chord bound exceeds a length): the same bound, up to rounding",
+    ("src/pathviz/steering/_rs_words.py", 283, 16, "core/ReplaceBinaryOperator_Sub_Mul",
+     "if turn - 2.0 * u - MARGIN < st[0]:"):
+        "a pre-test that only skips word 5 when its bound cannot win: turn * 2u <= 0 (u <= 0)"
+        " never skips it, and _cand's own bound and exact solution decide the same (speed only)",
+    ("src/pathviz/steering/_rs_words.py", 318, 16, "core/NumberReplacer",
+     "st = (low, -1, 0.0, 0.0, 0.0)"):
+        "the stand-in's code is only read by `st[1] >= 0` (the word solvers compare st[0]):"
+        " -2 is as negative as -1",
     ("src/pathviz/run.py", 28, 17, "core/ReplaceTrueWithFalse", "@dataclass(slots=True)"):
         "Setup without __slots__ holds the same fields; only memory differs, and the refusal of"
         " undeclared attributes, which nothing sets",
