@@ -26,7 +26,8 @@ SEED = 3
 PICKED = ["rrt", "rrt-connect", "est"]
 WATCH = """window.__violations = [];
 document.addEventListener("securitypolicyviolation", (e) => window.__violations.push(
-  `${e.effectiveDirective} blocked ${e.blockedURI || "inline"} at ${e.sourceFile}:${e.lineNumber}`));
+  `${e.effectiveDirective} blocked ${e.blockedURI || "inline"}`
+  + ` at ${e.sourceFile}:${e.lineNumber}`));
 """
 
 

@@ -90,8 +90,8 @@ class Lingering:
 
 def test_the_run_slot_is_free_when_the_result_arrives(make_app, open_scene, talk, monkeypatch):
     go = threading.Event()
-    real = runner.plan
-    monkeypatch.setattr(runner, "plan", lambda *a, **k: Lingering(real(*a, **k), go))
+    real = runner.run_setup
+    monkeypatch.setattr(runner, "run_setup", lambda *a, **k: Lingering(real(*a, **k), go))
     app = make_app(max_runs_per_client=1)
     try:
         with TestClient(app) as c, c.websocket_connect("/ws/plan") as ws:
