@@ -12,6 +12,10 @@ EQUIVALENT: dict[tuple[str, int, int, str, str], str] = {
      "if self._kargs is None or poses.ndim != 2 or poses.shape[1] < 3:"):
         "every batch then takes the shapely path, which gives the same codes by design (the"
         " tests hold both to one brute force): only speed differs (benchmarks/bench_collision.py)",
+    ("src/pathviz/collision.py", 172, 45, "core/ReplaceComparisonOperator_NotEq_Lt",
+     "if self._kargs is None or poses.ndim != 2 or poses.shape[1] < 3:"):
+        "_hits gets only 2-D batches (is_free and first_collision apply atleast_2d): ndim < 2"
+        " is false exactly when ndim != 2 is",
     ("src/pathviz/collision.py", 293, 35, "core/NumberReplacer",
      "polys = [shapely.Polygon(o[0]) for o in self.place(poses[i : i + 1])]"):
         "the outlines of a one-pose batch have one row: o[-1] is o[0]",
