@@ -101,7 +101,9 @@ WALLED = {  # the goal is walled in: every query grows the roadmap until its tim
     "start": [2, 2, 0], "goal": [15, 15, 0]}
 
 
-def test_a_long_query_gives_way_to_newer_poses(applet, tmp_path):
+def test_a_long_query_gives_way_to_newer_poses(browser_context, roomy_server, tmp_path):
+    # How big the roadmap grows in the 2 s depends on the machine: the server keeps any size.
+    applet = Applet(browser_context.new_page(), roomy_server).open()
     scene = tmp_path / "walled.json"
     scene.write_text(json.dumps(WALLED), encoding="utf-8")
     applet.page.set_input_files("#upload", str(scene))
@@ -122,11 +124,11 @@ def test_a_long_query_gives_way_to_newer_poses(applet, tmp_path):
     got = applet.get("requery")
     assert got["stopped"] >= 1 and got["cancels"] >= got["stopped"] and got["kept"]
     assert got["saved"]["status"] == "no_path" and "time limit" in applet.get("statusText")
+    assert not applet.errors
 
 
-@pytest.fixture(scope="module")
-def forgetful_server(tmp_path_factory):  # type: ignore[no-untyped-def]
-    """A second live server, keeping roadmaps for 2 s without a query."""
+def _server(tmp_path_factory, **settings):  # type: ignore[no-untyped-def]
+    """A second live server with these settings, in a thread; yields its base URL."""
     import threading
     import time
 
@@ -135,10 +137,11 @@ def forgetful_server(tmp_path_factory):  # type: ignore[no-untyped-def]
     from pathviz.web.app import create_app
     from pathviz.web.settings import Settings
 
-    settings = Settings(db_path=tmp_path_factory.mktemp("db") / "pathviz.db", roadmap_idle_s=2.0)
-    server = uvicorn.Server(uvicorn.Config(create_app(settings), host="127.0.0.1", port=0,
-                                           log_level="warning", lifespan="off"))
-    thread = threading.Thread(target=server.run, name="forgetful-server", daemon=True)
+    db = tmp_path_factory.mktemp("db") / "pathviz.db"
+    server = uvicorn.Server(uvicorn.Config(create_app(Settings(db_path=db, **settings)),
+                                           host="127.0.0.1", port=0, log_level="warning",
+                                           lifespan="off"))
+    thread = threading.Thread(target=server.run, name="second-server", daemon=True)
     thread.start()
     deadline = time.monotonic() + 15
     while not server.started and time.monotonic() < deadline:
@@ -146,6 +149,19 @@ def forgetful_server(tmp_path_factory):  # type: ignore[no-untyped-def]
     yield f"http://127.0.0.1:{server.servers[0].sockets[0].getsockname()[1]}"
     server.should_exit = True
     thread.join(timeout=10)
+
+
+@pytest.fixture(scope="module")
+def forgetful_server(tmp_path_factory):  # type: ignore[no-untyped-def]
+    """Keeps roadmaps for 2 s without a query."""
+    yield from _server(tmp_path_factory, roadmap_idle_s=2.0)
+
+
+@pytest.fixture(scope="module")
+def roomy_server(tmp_path_factory):  # type: ignore[no-untyped-def]
+    """Keeps roadmaps of any size a 2 s run builds, however fast the machine."""
+    yield from _server(tmp_path_factory, roadmap_max_bytes=1 << 30,
+                       roadmap_total_bytes=1 << 30, roadmap_max_nodes=200_000)
 
 
 def test_a_roadmap_the_server_forgets_is_said_and_edits_discard_again(browser_context,
