@@ -10,6 +10,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+from playwright.sync_api import expect
 
 from .conftest import VIEWPORT, Applet
 
@@ -104,7 +105,7 @@ def test_the_guided_start_opens_once_and_reopens_from_its_button(chromium, live_
         assert a.get("tourStep") is None and tour.is_hidden()  # remembered
         a.command("tour")
         a.wait("p.tourStep === 0")
-        assert a.page.get_attribute("[data-command=tour]", "aria-expanded") == "true"
+        expect(a.page.locator("[data-command=tour]")).to_have_attribute("aria-expanded", "true")
         a.page.click("#tour [data-tour=close]")
         a.wait("p.tourStep === null")
 
@@ -129,7 +130,8 @@ def test_presenter_mode_at_1080p(chromium, live_server):
         normal = box(a, "#stage")
         a.page.keyboard.press("m")
         a.wait("p.presenter !== 'off' && p.drawScale === 2")
-        assert a.page.get_attribute(".toolbar [data-command=presenter]", "aria-pressed") == "true"
+        expect(a.page.locator(".toolbar [data-command=presenter]")).to_have_attribute(
+            "aria-pressed", "true")
         assert a.page.locator(".sidebar").is_hidden() and a.page.locator(".toolbar").is_hidden()
         stage = box(a, "#stage")
         assert stage["width"] > 1900 and stage["height"] > 900 > normal["height"]
@@ -143,7 +145,8 @@ def test_presenter_mode_at_1080p(chromium, live_server):
         a.page.screenshot(path=str(SHOTS / "presenter-1080p.png"))
         a.page.keyboard.press("Escape")
         a.wait("p.presenter === 'off' && p.drawScale === 1")
-        assert a.page.get_attribute(".toolbar [data-command=presenter]", "aria-pressed") == "false"
+        expect(a.page.locator(".toolbar [data-command=presenter]")).to_have_attribute(
+            "aria-pressed", "false")
         assert a.page.locator(".sidebar").is_visible()
 
 
@@ -191,7 +194,7 @@ def test_rejected_motions_can_all_stay(maze):
     assert rejected > 6 and a.get("keptRejected") == 0
     a.page.keyboard.press("j")
     a.wait(f"p.keptRejected === {rejected}")
-    assert a.page.get_attribute("[data-overlay=rejected]", "aria-pressed") == "true"
+    expect(a.page.locator("[data-overlay=rejected]")).to_have_attribute("aria-pressed", "true")
     a.page.locator("#scrub").fill(str(a.get("received") // 2))  # replaying back keeps fewer
     a.wait(f"p.keptRejected < {rejected} && p.keptRejected === p.counts.rejected")
     a.page.keyboard.press("End")
