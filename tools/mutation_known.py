@@ -81,6 +81,10 @@ EQUIVALENT: dict[tuple[str, int, int, str, str], str] = {
      "st = (low, -1, 0.0, 0.0, 0.0)"):
         "the stand-in's code is only read by `st[1] >= 0` (the word solvers compare st[0]):"
         " -2 is as negative as -1",
+    ("src/pathviz/planners/est.py", 30, 31, "core/NumberReplacer",
+     "self.counts = np.zeros(1024)"):
+        "only the first capacity of the density counts changes: they double at 1023 nodes"
+        " instead of 1024 and hold the same counts (tests/planners/test_est_density.py)",
     ("src/pathviz/run.py", 28, 17, "core/ReplaceTrueWithFalse", "@dataclass(slots=True)"):
         "Setup without __slots__ holds the same fields; only memory differs, and the refusal of"
         " undeclared attributes, which nothing sets",
