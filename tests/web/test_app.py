@@ -102,7 +102,8 @@ def test_a_real_server_frees_a_disconnected_clients_run_at_once(tmp_path):
             "obstacles": [[[15, 15], [20, 15], [20, 16], [15, 16]],
                           [[15, 15], [16, 15], [16, 20], [15, 20]]]}
         plan = json.dumps({"type": "plan", "scenario": scene, "planner": "rrt",
-                           "params": {"max_nodes": 50_000, "time_limit": 30}})
+                           "params": {"max_nodes": 50_000, "time_limit": 30,
+                                      "flood_fill": False}})  # walled in: a run that lasts
         base = url.replace("ws", "http", 1).removesuffix("ws/plan")
         answer(base + "api/planners")
         with connect(url) as first, connect(url) as second:
