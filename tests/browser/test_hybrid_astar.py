@@ -43,8 +43,8 @@ def test_hybrid_astar_parks_the_car_and_streams_its_search(page: Applet) -> None
     page.page.screenshot(path=str(SHOTS / "hybrid-astar.png"))
     first = next(i for i, e in enumerate(events) if e["type"] == "expand")
     page.page.locator("#scrub").fill(str(first + 1))
-    page.wait(f"p.applied === {first + 1}")
-    assert page.get("statusText") == "expanding node 0 of the start tree (weight 0.000)"
+    page.wait(f"p.applied === {first + 1} && p.statusText === "
+              "'expanding node 0 of the start tree (weight 0.000)'")
 
 
 def test_a_disc_robot_is_refused_with_the_reason(page: Applet) -> None:
