@@ -118,12 +118,14 @@ def test_a_long_query_gives_way_to_newer_poses(browser_context, roomy_server, tm
             "p.requery.goal[1] - p.scenario.goal[1]) < 1e-9")
     applet.drag_world((15.0, 15.0), (14.5, 15.5))
     applet.wait(f"p.requery.busy && p.requery.busyMs > 400 && {same}")
-    applet.drag_world((14.5, 15.5), (15.5, 14.5))  # while that query grows the roadmap
+    g = applet.get("scenario.goal")  # where the first drag left it (a pose may be refused)
+    applet.drag_world((g[0], g[1]), (15.5, 14.5))  # while that query grows the roadmap
     applet.wait(f"!p.requery.busy && {same} && Math.abs(p.scenario.goal[0] - 15.5) < 0.05",
                 timeout=30_000)
     got = applet.get("requery")
     assert got["stopped"] >= 1 and got["cancels"] >= got["stopped"] and got["kept"]
-    assert got["saved"]["status"] == "no_path" and "time limit" in applet.get("statusText")
+    # the goal is walled in: the query ends on a budget (time or nodes, as fast as the machine is)
+    assert got["saved"]["status"] == "no_path" and "reached" in applet.get("statusText")
     assert not applet.errors
 
 
