@@ -104,7 +104,7 @@ async function boot() {
     seed: (seed) => app.setSettings({ seed }),
     checked: () => app.store.touch({ forms: true }),
   });
-  const runCheck = new RunCheck(root, [robotForm, plannerForm], modelList);
+  const runCheck = new RunCheck(root, [robotForm, plannerForm], modelList, planners);
   runner.blockers = () => runCheck.reasons(app.state);
 
   // Commands, shared by buttons and keys.

@@ -9,11 +9,15 @@ import { locText } from "./api.js";
 import { t } from "./strings.js";
 
 export class RunCheck {
-  /** forms: objects with problems() -> [{label, error}]; models: modelInfo() of each robot model. */
-  constructor(root, forms, models) {
+  /**
+   * forms: objects with problems() -> [{label, error}]; models: modelInfo() of each robot model;
+   * planners: GET /api/planners (a planner with `models` plans only for those).
+   */
+  constructor(root, forms, models, planners = []) {
     this.root = root;
     this.forms = forms;
     this.models = models;
+    this.planners = planners;
     this.shown = null;
   }
 
@@ -30,6 +34,12 @@ export class RunCheck {
     const model = this.models.find((m) => m.name === state.scenario.robot.model);
     if (model && !model.available && !serverSaid.some((e) => e.loc?.[0] === "robot")) {
       out.push(t("why.model", `this server has no planner for the model ${model.label}`, { model: model.label }));
+    }
+    const planner = this.planners.find((p) => p.name === state.settings?.planner);
+    const robot = state.scenario.robot.model;
+    if (planner?.models && !planner.models.includes(robot)) {
+      const vars = { planner: planner.label ?? planner.name, models: planner.models.join(", "), model: model?.label ?? robot };
+      out.push(t("why.planner_models", `${vars.planner} plans only for ${vars.models}, not for ${vars.model}`, vars));
     }
     for (const e of serverSaid) out.push(`${locText(e.loc)}: ${e.msg}`);
     return out;

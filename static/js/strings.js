@@ -93,7 +93,7 @@ const STRINGS = {
     "field.number": "zadejte číslo", "field.whole": "musí být celé číslo", "field.min": "musí být alespoň {min}",
     "field.max": "smí být nejvýše {max}", "field.more": "musí být větší než {min}",
     "field.below": "musí být < {other} ({value})", "field.above": "musí být > {other} ({value})",
-    "why.model": "tento server nemá plánovač pro model {model}", "why.head": "Spustit nelze, dokud neopravíte",
+    "why.model": "tento server nemá plánovač pro model {model}", "why.planner_models": "{planner} plánuje jen pro {models}, ne pro {model}", "why.head": "Spustit nelze, dokud neopravíte",
     "status.blocked": "Spustit nelze, nejdřív opravte", "status.refused": "server běh odmítl: {why}",
     "msg.blocked": "nespuštěno: {why}",
     "msg.unsent": "; zobrazeno je {nodes} přijatých uzlů a {iterations} iterací z {server_nodes} uzlů a {server_iterations} iterací plánovače (zbytek už před zastavením nebyl odeslán)",

@@ -3,11 +3,13 @@ closed set as expansions, the analytic path to the goal last), and a disc robot 
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
 import pytest
+from playwright.sync_api import expect
 
 from .conftest import Applet
 from .pages import module_applet
@@ -50,9 +52,11 @@ def test_hybrid_astar_parks_the_car_and_streams_its_search(page: Applet) -> None
 def test_a_disc_robot_is_refused_with_the_reason(page: Applet) -> None:
     page.open_example("open_holonomic")
     page.choose_planner("hybrid-astar")
-    page.command("run")
-    page.wait("p.statusText.includes('Hybrid A*')")
-    assert ("Hybrid A* plans only for the robot models dubins, reeds_shepp, not for holonomic"
-            in page.get("statusText"))
+    # the form knows the planner's robot models: Run is off and says why, before any request
+    run = page.page.locator("[data-command=run]").first
+    expect(run).to_be_disabled()
+    expect(run).to_have_attribute("title", re.compile(
+        "Hybrid A\\* plans only for dubins, reeds_shepp, not for Holonomic"))
+    page.wait("p.statusText.includes('Hybrid A* plans only for dubins, reeds_shepp')")
     page.screenshot("hybrid-astar-refused")
     page.choose_planner("rrt-connect")  # the page is shared: leave it on a planner for any robot
