@@ -14,10 +14,10 @@ from collections.abc import Iterator, Sequence
 
 import numpy as np
 
-from pathviz.events import Event, Finished, SolutionFound, Stats, Status
+from pathviz.events import Event, SolutionFound
 from pathviz.planners.prm import PRM
 from pathviz.problem import Problem, Termination
-from pathviz.run import NOT_A_PROOF, Setup, _check_pose, _computing, _solution
+from pathviz.run import Setup, _check_pose, _computing, _finished, _solution
 
 __all__ = ["query", "roadmap_size"]
 
@@ -58,16 +58,7 @@ def _events(s: Setup, prm: PRM, links: bool) -> Iterator[Event]:
         s.term.suspend()
         yield solution
         s.term.resume()
-    stats = Stats(prm.iterations - before[0], prm.nodes - before[1], prm.edges - before[2],
-                  s.space.checks - before[3], s.term.elapsed(),
-                  solution.length if solution else None, solution.cost if solution else None)
-    if solution is not None:
-        yield Finished(Status.SOLVED, stats, "path found")
-    elif s.term.cancel.is_set():
-        yield Finished(Status.STOPPED, stats, prm.stop or "stopped by request")
-    else:
-        yield Finished(Status.NO_PATH, stats, f"no path found: {prm.stop or 'search exhausted'}; "
-                       + NOT_A_PROOF)
+    yield _finished(s, solution, before)
 
 
 def roadmap_size(prm: PRM) -> tuple[int, int]:

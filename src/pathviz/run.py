@@ -121,16 +121,23 @@ def run_setup(s: Setup) -> Iterator[Event]:
         s.term.suspend()  # not computing while the solution waits to be taken
         yield solution
         s.term.resume()
+    yield _finished(s, solution)
+
+
+def _finished(s: Setup, solution: SolutionFound | None,
+              before: tuple[int, int, int, int] = (0, 0, 0, 0)) -> Finished:
+    """The run's last event; its counts are those since ``before`` (iterations, nodes, edges,
+    collision checks: a query on a kept roadmap counts only its own work)."""
     p = s.planner
-    stats = Stats(p.iterations, p.nodes, p.edges, s.space.checks, s.term.elapsed(),
+    stats = Stats(p.iterations - before[0], p.nodes - before[1], p.edges - before[2],
+                  s.space.checks - before[3], s.term.elapsed(),
                   solution.length if solution else None, solution.cost if solution else None)
     if solution is not None:
-        yield Finished(Status.SOLVED, stats, "path found")
-    elif s.term.cancel.is_set():
-        yield Finished(Status.STOPPED, stats, p.stop or "stopped by request")
-    else:
-        yield Finished(Status.NO_PATH, stats, f"no path found: {p.stop or 'search exhausted'}; "
-                       + getattr(p, "not_a_proof", NOT_A_PROOF))
+        return Finished(Status.SOLVED, stats, "path found")
+    if s.term.cancel.is_set():
+        return Finished(Status.STOPPED, stats, p.stop or "stopped by request")
+    return Finished(Status.NO_PATH, stats, f"no path found: {p.stop or 'search exhausted'}; "
+                    + getattr(p, "not_a_proof", NOT_A_PROOF))
 
 
 def _computing(gen: Generator[T, None, R], term: Termination) -> Generator[T, None, R]:
