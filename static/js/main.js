@@ -26,6 +26,7 @@ import { defaultScenario, normalizeScenario, scenarioProblems, setBounds, setPos
 import { loadSession } from "./storage.js";
 import { localize, t } from "./strings.js";
 import { Tools } from "./tools.js";
+import { trailerRoom } from "./trailer_room.js";
 import { draw } from "./view.js";
 
 const FALLBACK_MODELS = [{ name: "holonomic" }, { name: "diff_drive" }];
@@ -161,6 +162,8 @@ async function boot() {
   Object.assign(commands, tools.commands(), new Exporter(app, canvas, root).commands(), { exportMenu: () => exportMenu.toggle() });
   const room = classroom(root, app);
   Object.assign(commands, room.commands, { escape: room.escape(commands.escape) });
+  const trailer = trailerRoom(root, app);
+  Object.assign(commands, trailer.commands);
   root.addEventListener("click", (e) => {
     const b = e.target.closest("button");
     if (!b || b.disabled) return;
@@ -211,6 +214,7 @@ async function boot() {
     last = now;
     runner.tick(now, dt);
     requery.tick(now);
+    trailer.update(app.state);
     tools.sync();
     const st = app.state;
     st.now = now;
@@ -276,6 +280,8 @@ async function boot() {
     /** The PRM re-query: {kept, roadmap (the server's roadmap message), busy, saved (figures)}. */
     get requery() { return requery.snapshot(); },
     get driving() { return Boolean(runner.drive && runner.drive.playing); },
+    /** The robot's pose while driving along the path (a trailer's hitch angle fourth), else null. */
+    get drivePose() { return app.state.drive ? app.state.drive.pose.slice() : null; },
     get layerComplete() { return layer.completeFor(app.state.run, app.camera); },
     get layerEdges() { return layer.front.drawn; },
     /** The edge layer's bitmap, its alpha channel (a Uint8Array, device pixels row by row). */

@@ -9,6 +9,7 @@ import { samplePath, tracePath } from "./localpath.js";
 import { COLORS, font, STYLE } from "./palette.js";
 import { paintRejected } from "./rejected.js";
 import { paintRewires, rewiring } from "./rewired.js";
+import { paintTrailerRun } from "./trailer_draw.js";
 
 export const FLASH_MS = 700;
 const MAX_FLASHES = 6;
@@ -17,6 +18,7 @@ export function paintRun(ctx, cam, state) {
   const run = state.run;
   const now = state.now ?? performance.now();
   if (state.overlays.rejected) paintRejected(ctx, cam, run);
+  paintTrailerRun(ctx, cam, state); // trailers at nodes (on demand), the path's two bodies
   paintSamples(ctx, cam, run);
   paintFlashes(ctx, cam, run, state.scenario.robot, now);
   paintRewires(ctx, cam, run, now);
