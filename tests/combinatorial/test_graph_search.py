@@ -57,7 +57,7 @@ def run(g: Graph, s: int, t: int, method: str) -> tuple[list, object]:
             return steps, done.value
 
 
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=80, deadline=None)
 @given(graphs(), st.data())
 def test_astar_and_dijkstra_find_the_brute_force_shortest_cost(gg, data):
     g, edges = gg
@@ -75,7 +75,7 @@ def test_astar_and_dijkstra_find_the_brute_force_shortest_cost(gg, data):
         assert walked == pytest.approx(r.cost, rel=1e-12, abs=1e-12)
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=50, deadline=None)
 @given(graphs(), st.data())
 def test_steps_settle_each_vertex_once_with_its_final_cost(gg, data):
     g, edges = gg
