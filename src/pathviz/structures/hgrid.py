@@ -1,0 +1,108 @@
+"""A hierarchical grid: grids of cells doubling in side, each obstacle in the level that fits its
+size (seed 2.2: objects are placed "not only by their position but also by their size").
+
+Level ``l`` has square cells of side ``cell * 2**l`` from the bounds' lower-left corner. An
+obstacle goes to the lowest level whose side is at least the larger extent of its bounding box
+(the top level if none is), so it meets at most four cells there; only occupied cells are kept
+(a hash of cells, as Ericson 2005, 7.2, describes). A query box looks up, on every level that
+holds an obstacle, each cell it meets.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import shapely
+from numpy.typing import NDArray
+
+from pathviz.structures.cells import MAX_CELLS, Cells, TooManyCells, Visit, polygons_of
+from pathviz.structures.uniform import index_range
+
+__all__ = ["hierarchical_grid", "level_of", "MAX_LEVELS"]
+
+MAX_LEVELS = 8
+
+
+def level_of(extent: float, cell: float, levels: int) -> int:
+    """The lowest level whose cell side ``cell * 2**l`` is at least ``extent``, at most the top.
+
+    >>> level_of(0.5, 1.0, 4), level_of(1.0, 1.0, 4), level_of(1.01, 1.0, 4), level_of(99, 1.0, 4)
+    (0, 0, 1, 3)
+    """
+    level = 0
+    while level < levels - 1 and cell * 2.0**level < extent:
+        level += 1
+    return level
+
+
+def _boxes(bounds: NDArray[np.float64], side: float, xs: range, ys: range
+           ) -> tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.float64]]:
+    ix, iy = (a.ravel() for a in np.meshgrid(np.array(xs, dtype=np.int64),
+                                             np.array(ys, dtype=np.int64)))
+    boxes = np.column_stack([bounds[0] + ix * side, bounds[1] + iy * side,
+                             bounds[0] + (ix + 1) * side, bounds[1] + (iy + 1) * side])
+    return ix, iy, boxes.astype(np.float64).reshape(-1, 4)
+
+
+def _size(bounds: NDArray[np.float64], side: float) -> tuple[int, int]:
+    return (max(1, math.ceil((bounds[2] - bounds[0]) / side - 1e-9)),
+            max(1, math.ceil((bounds[3] - bounds[1]) / side - 1e-9)))
+
+
+def _meeting(bounds: NDArray[np.float64], side: float, box: NDArray[np.float64]
+             ) -> tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.float64]]:
+    nx, ny = _size(bounds, side)
+    ix, iy, b = _boxes(bounds, side, index_range(box[0], box[2], bounds[0], side, nx),
+                       index_range(box[1], box[3], bounds[1], side, ny))
+    on = (b[:, 0] <= box[2]) & (box[0] <= b[:, 2]) & (b[:, 1] <= box[3]) & (box[1] <= b[:, 3])
+    return ix[on], iy[on], b[on]
+
+
+def hierarchical_grid(bounds: NDArray[np.float64], obstacles: list[NDArray[np.float64]],
+                      cell: float, levels: int) -> Cells:
+    """Grids of side ``cell * 2**l`` for ``l < levels``; each obstacle in one level's cells.
+
+    Examples
+    --------
+    >>> small = np.array([[0.2, 0.2], [0.6, 0.2], [0.4, 0.6]])
+    >>> big = np.array([[1.0, 1.0], [3.5, 1.0], [3.5, 3.0]])
+    >>> g = hierarchical_grid(np.array([0, 0, 8, 8.0]), [small, big], 1.0, 3)
+    >>> sorted((int(lv), m.tolist()) for lv, m in zip(g.level, g.members))
+    [(0, [0]), (2, [1])]
+    """
+    bounds = np.asarray(bounds, dtype=np.float64)
+    nx0, ny0 = _size(bounds, cell)
+    if nx0 * ny0 > MAX_CELLS:
+        raise TooManyCells(f"the finest level has {nx0 * ny0} cells, at most {MAX_CELLS}: "
+                           "a larger cell")
+    sides = tuple(cell * 2.0**lv for lv in range(levels))
+    polys = polygons_of(obstacles)
+    found: dict[tuple[int, int, int], tuple[NDArray[np.float64], list[int]]] = {}
+    for j, poly in enumerate(polys):
+        ob = np.asarray(shapely.bounds(poly))
+        lv = level_of(max(ob[2] - ob[0], ob[3] - ob[1]), cell, levels)
+        ix, iy, b = _meeting(bounds, sides[lv], ob)
+        hit = shapely.intersects(poly, shapely.box(b[:, 0], b[:, 1], b[:, 2], b[:, 3]))
+        for x, y, bx in zip(ix[hit], iy[hit], b[hit], strict=True):
+            found.setdefault((lv, int(x), int(y)), (bx, []))[1].append(j)
+    keys = sorted(found)
+    boxes = np.array([found[k][0] for k in keys], dtype=np.float64).reshape(-1, 4)
+    members = tuple(np.array(found[k][1], dtype=np.int64) for k in keys)
+    used = sorted({k[0] for k in keys})
+
+    def query(box: NDArray[np.float64]) -> Visit:
+        vb, vl, cand = [], [], set()
+        for lv in used:
+            ix, iy, b = _meeting(bounds, sides[lv], box)
+            vb.append(b)
+            vl.append(np.full(b.shape[0], lv, dtype=np.int64))
+            for x, y in zip(ix, iy, strict=True):
+                if (lv, int(x), int(y)) in found:
+                    cand.update(found[(lv, int(x), int(y))][1])
+        return Visit(np.vstack(vb) if vb else np.zeros((0, 4)),
+                     np.concatenate(vl) if vl else np.zeros(0, dtype=np.int64),
+                     np.array(sorted(cand), dtype=np.int64))
+
+    return Cells("hgrid", boxes, np.array([k[0] for k in keys], dtype=np.int64),
+                 np.ones(len(keys), dtype=bool), members, query, sides)
