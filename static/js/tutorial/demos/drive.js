@@ -11,6 +11,7 @@ import { trailerPlacement } from "../../geometry.js";
 import { paintRobot } from "../../paint_scene.js";
 import { COLORS } from "../../palette.js";
 import { paintBoundsAndGrid } from "../../view.js";
+import { driveLoop } from "../drive_loop.js";
 import { num, register, t } from "../i18n.js";
 import { ackermannCurvature, diffDriveTwist, drive, MODELS, turningCentre } from "../kinematics.js";
 import { Predict, scorePoint } from "../predict.js";
@@ -147,19 +148,7 @@ export async function mount(root) {
     return k;
   }
 
-  let carry = 0;
-  const run = () => {
-    shell.setState("running");
-    carry = 0;
-    shell.loop((now, dtMs) => {
-      if (shell.state !== "running") return false;
-      carry += Math.min(dtMs, 100) / 1000;
-      const n = Math.floor(carry / dt);
-      carry -= n * dt;
-      advance(n);
-      return shell.state === "running";
-    });
-  };
+  const run = () => driveLoop(shell, dt, advance);
   const reset = () => {
     demo.poses = [start];
     demo.ended = null;
