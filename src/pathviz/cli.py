@@ -161,7 +161,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="address to listen on; with 0.0.0.0 other machines connect only under "
                    "the names set in PATHVIZ_ALLOWED_HOSTS (e.g. this machine's name or address)")
     p.add_argument("--port", type=int, default=8000)
-    p.add_argument("--db", default=None, help="SQLite file for saved scenarios")
+    p.add_argument("--db", default=None, metavar="FILE_OR_URL",
+                   help="SQLite file for saved scenarios, or a postgresql:// URL of a "
+                   "database that several servers share (docs/deployment.md)")
     p.set_defaults(func=_serve)
     return ap
 

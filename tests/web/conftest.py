@@ -17,6 +17,7 @@ from pathviz.web.app import create_app
 from pathviz.web.assets import asset_dir
 from pathviz.web.catalog import example_json
 from pathviz.web.settings import Settings
+from pg import db_target, postgres  # noqa: F401  (fixtures: PostgreSQL, a database per backend)
 
 SQUARE = [[0.3, -0.3], [0.3, 0.3], [-0.3, 0.3], [-0.3, -0.3]]
 FAST = {"max_nodes": 300, "time_limit": 5.0}

@@ -1,4 +1,5 @@
-"""REST: saving scenarios with their settings and loading them back, across restarts and threads."""
+"""REST: saving scenarios with their settings and loading them back, across restarts and threads,
+on each backend of the store (an SQLite file, a PostgreSQL database)."""
 
 from __future__ import annotations
 
@@ -9,6 +10,28 @@ import pytest
 from fastapi.testclient import TestClient
 
 pytestmark = pytest.mark.timeout(60)
+
+
+@pytest.fixture
+def app_on(make_app, db_target):
+    """Apps on the test's databases (by name, per backend); their stores closed afterwards."""
+    apps = []
+
+    def make(name: str = "pathviz"):
+        target = db_target(name)
+        key = "database_url" if isinstance(target, str) else "db_path"
+        apps.append(make_app(**{key: target}))
+        return apps[-1]
+
+    yield make
+    for app in apps:
+        app.state.store.close()
+
+
+@pytest.fixture
+def client(app_on):
+    with TestClient(app_on()) as c:
+        yield c
 
 
 def body_for(scene, seed=4):
@@ -60,21 +83,21 @@ def test_bad_scenarios_are_not_saved(client, open_scene):
     assert r.json()["detail"][0]["loc"] == ["scenario", "robot", "footprint"]
 
 
-def test_saved_scenarios_survive_a_restart(make_app, tmp_path, open_scene, maze_scene):
-    db = tmp_path / "kept.db"
-    with TestClient(make_app(db_path=db)) as c:
+def test_saved_scenarios_survive_a_restart(app_on, open_scene, maze_scene):
+    with TestClient(app_on("kept")) as c:
         a = c.post("/api/scenarios", json=body_for(open_scene, 1)).json()["id"]
         b = c.post("/api/scenarios", json=body_for(maze_scene, 2)).json()["id"]
-    with TestClient(make_app(db_path=db)) as c:
+    with TestClient(app_on("kept")) as c:
         assert c.get(f"/api/scenarios/{a}").json() == body_for(open_scene, 1)
         assert c.get(f"/api/scenarios/{b}").json() == body_for(maze_scene, 2)
         assert c.get(f"/s/{a}").status_code == 200
-    with TestClient(make_app(db_path=tmp_path / "other.db")) as c:
+    with TestClient(app_on("other")) as c:
         assert c.get(f"/api/scenarios/{a}").status_code == 404
+        assert c.get(f"/s/{a}").status_code == 404
 
 
-def test_concurrent_saves_are_all_kept(make_app, tmp_path, open_scene):
-    app = make_app(db_path=tmp_path / "busy.db")
+def test_concurrent_saves_are_all_kept(app_on, open_scene):
+    app = app_on("busy")
     saved: list[tuple[str, int]] = []
     errors: list[BaseException] = []
     lock = threading.Lock()
@@ -99,6 +122,6 @@ def test_concurrent_saves_are_all_kept(make_app, tmp_path, open_scene):
     assert not errors, errors
     assert len(saved) == 96 and len({sid for sid, _ in saved}) == 96
     assert app.state.store.count() == 96
-    with TestClient(make_app(db_path=tmp_path / "busy.db")) as c:
+    with TestClient(app_on("busy")) as c:
         for sid, seed in saved:
             assert c.get(f"/api/scenarios/{sid}").json()["seed"] == seed

@@ -17,14 +17,18 @@ from starlette.types import ASGIApp
 
 from pathviz.run import warm_up
 from pathviz.web.assets import asset_dir
+from pathviz.web.compute import Compute, WorkerCompute
 from pathviz.web.errors import BodyLimit, ServeError, install_error_handlers
 from pathviz.web.gate import ComputeGate
 from pathviz.web.limits import RunLimiter
-from pathviz.web.routes import api, compare, docs, pages, scenarios, stream, teach
+from pathviz.web.metrics import Metrics
+from pathviz.web.routes import api, compare, docs, metrics, pages, scenarios, stream, teach
+from pathviz.web.routes import structures as structure_routes
 from pathviz.web.security import guard
 from pathviz.web.server import hosts_hint, server_config, with_bound_host
 from pathviz.web.settings import Settings
-from pathviz.web.store import ScenarioStore
+from pathviz.web.store import ScenarioStore, is_postgres_url
+from pathviz.web.workers import WorkerPool
 
 __all__ = ["create_app", "app_from_env", "serve", "url_for_host", "ServeError"]
 
@@ -45,10 +49,22 @@ class _App(FastAPI):
 
 
 @asynccontextmanager
-async def _lifespan(_: FastAPI) -> AsyncIterator[None]:
-    """Start-up: the planners' compiled kernels are made ready before the first request."""
+async def _lifespan(app: FastAPI) -> AsyncIterator[None]:
+    """Start-up: the planners' compiled kernels are made ready before the first request, and the
+    worker processes (setting ``workers``) have started; at shut-down they stop."""
     await run_in_threadpool(warm_up)
-    yield
+    workers = app.state.settings.workers
+    if not workers:
+        yield
+        return
+    pool = WorkerPool(workers, app.state.settings.compute_slots)
+    await pool.start()
+    app.state.compute = WorkerCompute(app.state.gate, pool)
+    try:
+        yield
+    finally:
+        app.state.compute = Compute(app.state.gate)
+        await pool.close()
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:
@@ -60,9 +76,11 @@ def create_app(settings: Settings | None = None) -> FastAPI:
                redoc_url=None)
     app.router.lifespan_context = _lifespan
     app.state.settings = settings
-    app.state.store = ScenarioStore(settings.resolved_db_path())
+    app.state.store = ScenarioStore(settings.store_target())
     app.state.limiter = RunLimiter(settings.max_runs, settings.max_runs_per_client)
     app.state.gate = ComputeGate(settings.compute_slots)
+    app.state.compute = Compute(app.state.gate)  # worker processes from start-up (_lifespan)
+    app.state.metrics = Metrics().bind(app.state)
     app.state.templates_dir = templates_dir
     templates = Jinja2Templates(directory=templates_dir)
     templates.env.globals["has_static"] = lambda path: (static_dir / path).is_file()
@@ -72,7 +90,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     install_error_handlers(app)
     app.mount("/static", StaticFiles(directory=static_dir, check_dir=False), name="static")
     docs.mount_assets(app)
-    for module in (api, compare, scenarios, stream, teach, docs, pages):
+    app.include_router(structure_routes.router)
+    for module in (api, compare, scenarios, stream, teach, docs, metrics, pages):
         app.include_router(module.router)
     return app
 
@@ -119,12 +138,17 @@ def serve(host: str = "127.0.0.1", port: int = 8000, db: str | None = None) -> N
     """Run the server until interrupted; writes the URL to open on stdout first.
 
     ``port`` 0 picks a free port; ``db`` is the SQLite file for saved scenarios (default in the
-    user's data directory). The server answers to localhost, 127.0.0.1, ::1, ``host`` and the
-    names of ``PATHVIZ_ALLOWED_HOSTS``; bound to all interfaces it says so on stdout.
+    user's data directory) or a ``postgresql://`` URL of a database several servers share. The
+    server answers to localhost, 127.0.0.1, ::1, ``host`` and the names of
+    ``PATHVIZ_ALLOWED_HOSTS``; bound to all interfaces it says so on stdout.
     """
     import uvicorn
 
-    settings = with_bound_host(Settings(db_path=Path(db)) if db else Settings(), host)
+    if db and is_postgres_url(db):
+        settings = Settings(database_url=db)
+    else:
+        settings = Settings(db_path=Path(db), database_url=None) if db else Settings()
+    settings = with_bound_host(settings, host)
     app = create_app(settings)
     sock = _bind(host, port)
     warm_up()  # compile (or load) the planners' kernels before saying the server is ready
@@ -132,4 +156,7 @@ def serve(host: str = "127.0.0.1", port: int = 8000, db: str | None = None) -> N
     sys.stdout.write(f"pathviz is running at {url_for_host(host, sock.getsockname()[1])}\n")
     sys.stdout.write(hosts_hint(host, settings))
     sys.stdout.flush()
-    uvicorn.Server(config).run(sockets=[sock])
+    try:
+        uvicorn.Server(config).run(sockets=[sock])
+    finally:
+        app.state.store.close()  # a PostgreSQL pool's connections end cleanly

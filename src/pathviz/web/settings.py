@@ -31,6 +31,9 @@ class Settings(BaseSettings):
     model_config = SettingsConfigDict(env_prefix="PATHVIZ_", extra="ignore")
 
     db_path: Path | None = Field(default=None, description="SQLite file of saved scenarios")
+    database_url: str | None = Field(
+        default=None, description="postgresql:// URL of a PostgreSQL database for saved "
+        "scenarios, shared by every process given it (instead of the SQLite file)")
     static_dir: Path | None = Field(default=None, description="Folder served at /static")
     templates_dir: Path | None = Field(default=None, description="Folder of jinja2 templates")
 
@@ -60,6 +63,8 @@ class Settings(BaseSettings):
     ws_compression: bool = Field(default=False, description="Offer permessage-deflate (CPU cost)")
     compute_slots: int = Field(default=1, gt=0, description="Planner threads computing at once")
     compute_slice_s: float = Field(default=0.008, gt=0, description="Planning slice per turn, s")
+    workers: int = Field(default=0, ge=0, le=256, description="Planner worker processes "
+                         "(0: plan in threads of the server process; `pathviz serve`: the cores)")
 
     # security (see web/security.py and web/server.py)
     allowed_hosts: Annotated[tuple[str, ...], NoDecode] = Field(
@@ -93,8 +98,20 @@ class Settings(BaseSettings):
         OriginList(value)
         return value
 
+    @field_validator("database_url")
+    @classmethod
+    def _database_url(cls, value: str | None) -> str | None:
+        if value is not None and not value.lower().startswith(("postgresql://", "postgres://")):
+            raise ValueError("a PostgreSQL URL starts with postgresql:// (an SQLite file is "
+                             "PATHVIZ_DB_PATH)")
+        return value
+
     def resolved_db_path(self) -> Path:
         return self.db_path if self.db_path is not None else default_db_path()
+
+    def store_target(self) -> Path | str:
+        """Where saved scenarios live: the PostgreSQL URL if one is given, else the SQLite file."""
+        return self.database_url if self.database_url else self.resolved_db_path()
 
 
 def get_settings(conn: HTTPConnection) -> Settings:

@@ -1,0 +1,76 @@
+"""The PostgreSQL backend's own cases: databases it refuses, bounded waits, lost connections."""
+
+from __future__ import annotations
+
+import socket
+import time
+
+import psycopg
+import pytest
+
+from pathviz.cli import main
+from pathviz.web.store import ScenarioStore, StoreError
+
+pytestmark = pytest.mark.timeout(60)
+
+
+def _closed_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])  # nothing listens there once the socket is closed
+
+
+def test_an_unreachable_server_is_refused_at_once_without_the_password():
+    url = f"postgresql://ann:s3cret@127.0.0.1:{_closed_port()}/pathviz"
+    started = time.monotonic()
+    with pytest.raises(StoreError) as err:
+        ScenarioStore(url, timeout_s=2)
+    assert time.monotonic() - started < 5
+    msg = str(err.value)
+    assert "s3cret" not in msg and "postgresql://ann@127.0.0.1:" in msg
+    assert "refused" in msg and "--db" in msg and "\n" not in msg
+
+
+def test_serve_refuses_a_database_it_cannot_use_in_one_line(postgres, capsys):
+    url = postgres.base_url.rsplit("/", 1)[0] + "/no_such_db"
+    assert main(["serve", "--port", "0", "--db", url]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "Traceback" not in err
+    assert f"cannot use the database {url}" in err and "no_such_db" in err
+
+
+def test_another_programs_scenarios_table_is_refused(postgres):
+    url = postgres.url("foreign")
+    with psycopg.connect(url, autocommit=True) as db:
+        db.execute("CREATE TABLE scenarios (id integer, title text)")
+    with pytest.raises(StoreError, match=r"not pathviz's \(columns: id integer, title text\)"):
+        ScenarioStore(url)
+
+
+def test_a_statement_waits_no_longer_than_the_timeout(postgres):
+    url = postgres.url("locked")
+    store = ScenarioStore(url, timeout_s=1)
+    try:
+        with psycopg.connect(url) as other:  # holds the table locked in an open transaction
+            other.execute("LOCK TABLE scenarios IN ACCESS EXCLUSIVE MODE")
+            started = time.monotonic()
+            with pytest.raises(psycopg.errors.QueryCanceled):
+                store.save({"a": 1})
+            assert 0.9 < time.monotonic() - started < 4
+        assert store.load(store.save({"a": 2})) == {"a": 2}  # the lock gone, it saves again
+    finally:
+        store.close()
+
+
+def test_connections_the_server_dropped_are_replaced_unseen(postgres):
+    url = postgres.url("dropped") + "&application_name=pathviz_dropped"
+    store = ScenarioStore(url)
+    try:
+        sid = store.save({"a": 1})
+        with psycopg.connect(postgres.base_url, autocommit=True) as admin:
+            ended = admin.execute("SELECT count(pg_terminate_backend(pid)) FROM pg_stat_activity "
+                                  "WHERE application_name = 'pathviz_dropped'").fetchone()
+        assert ended is not None and ended[0] >= 1
+        assert store.load(sid) == {"a": 1}
+    finally:
+        store.close()
