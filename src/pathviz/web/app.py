@@ -17,18 +17,14 @@ from starlette.types import ASGIApp
 
 from pathviz.run import warm_up
 from pathviz.web.assets import asset_dir
-from pathviz.web.compute import Compute, WorkerCompute
 from pathviz.web.errors import BodyLimit, ServeError, install_error_handlers
 from pathviz.web.gate import ComputeGate
 from pathviz.web.limits import RunLimiter
-from pathviz.web.metrics import Metrics
-from pathviz.web.routes import api, compare, docs, metrics, pages, scenarios, stream, teach
-from pathviz.web.routes import structures as structure_routes
+from pathviz.web.routes import api, compare, docs, pages, scenarios, stream, teach
 from pathviz.web.security import guard
 from pathviz.web.server import hosts_hint, server_config, with_bound_host
 from pathviz.web.settings import Settings
 from pathviz.web.store import ScenarioStore, is_postgres_url
-from pathviz.web.workers import WorkerPool
 
 __all__ = ["create_app", "app_from_env", "serve", "url_for_host", "ServeError"]
 
@@ -49,22 +45,10 @@ class _App(FastAPI):
 
 
 @asynccontextmanager
-async def _lifespan(app: FastAPI) -> AsyncIterator[None]:
-    """Start-up: the planners' compiled kernels are made ready before the first request, and the
-    worker processes (setting ``workers``) have started; at shut-down they stop."""
+async def _lifespan(_: FastAPI) -> AsyncIterator[None]:
+    """Start-up: the planners' compiled kernels are made ready before the first request."""
     await run_in_threadpool(warm_up)
-    workers = app.state.settings.workers
-    if not workers:
-        yield
-        return
-    pool = WorkerPool(workers, app.state.settings.compute_slots)
-    await pool.start()
-    app.state.compute = WorkerCompute(app.state.gate, pool)
-    try:
-        yield
-    finally:
-        app.state.compute = Compute(app.state.gate)
-        await pool.close()
+    yield
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:
@@ -79,8 +63,6 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.store = ScenarioStore(settings.store_target())
     app.state.limiter = RunLimiter(settings.max_runs, settings.max_runs_per_client)
     app.state.gate = ComputeGate(settings.compute_slots)
-    app.state.compute = Compute(app.state.gate)  # worker processes from start-up (_lifespan)
-    app.state.metrics = Metrics().bind(app.state)
     app.state.templates_dir = templates_dir
     templates = Jinja2Templates(directory=templates_dir)
     templates.env.globals["has_static"] = lambda path: (static_dir / path).is_file()
@@ -90,8 +72,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     install_error_handlers(app)
     app.mount("/static", StaticFiles(directory=static_dir, check_dir=False), name="static")
     docs.mount_assets(app)
-    app.include_router(structure_routes.router)
-    for module in (api, compare, scenarios, stream, teach, docs, metrics, pages):
+    for module in (api, compare, scenarios, stream, teach, docs, pages):
         app.include_router(module.router)
     return app
 
