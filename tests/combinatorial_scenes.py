@@ -39,3 +39,14 @@ def point_pairs(draw: st.DrawFn, free: shapely.Geometry, n: int) -> list[tuple[f
         if free.contains(shapely.Point(p)):
             pts.append(p)
     return pts
+
+
+def floyd_warshall(n: int, edges: list[tuple[int, int, float]]) -> np.ndarray:
+    """All-pairs shortest costs (n, n), written apart from the search under test."""
+    d = np.full((n, n), np.inf)
+    np.fill_diagonal(d, 0.0)
+    for a, b, w in edges:
+        d[a, b] = d[b, a] = min(d[a, b], w)
+    for k in range(n):
+        d = np.minimum(d, d[:, k, None] + d[None, k, :])
+    return d

@@ -8,6 +8,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from combinatorial_scenes import floyd_warshall
 from pathviz.combinatorial.graph_search import (
     Graph,
     Push,
@@ -16,19 +17,6 @@ from pathviz.combinatorial.graph_search import (
     search,
     shortest_path,
 )
-
-
-def floyd_warshall(n: int, edges: list[tuple[int, int, float]]) -> list[list[float]]:
-    """All-pairs shortest costs, written apart from the search under test."""
-    d = [[0.0 if i == j else math.inf for j in range(n)] for i in range(n)]
-    for a, b, w in edges:
-        d[a][b] = d[b][a] = min(d[a][b], w)
-    for k in range(n):
-        for i in range(n):
-            for j in range(n):
-                if d[i][k] + d[k][j] < d[i][j]:
-                    d[i][j] = d[i][k] + d[k][j]
-    return d
 
 
 @st.composite
@@ -57,12 +45,15 @@ def run(g: Graph, s: int, t: int, method: str) -> tuple[list, object]:
             return steps, done.value
 
 
+def ends(data: st.DataObject, g: Graph) -> tuple[int, int]:
+    return data.draw(st.integers(0, len(g) - 1)), data.draw(st.integers(0, len(g) - 1))
+
+
 @settings(max_examples=80, deadline=None)
 @given(graphs(), st.data())
 def test_astar_and_dijkstra_find_the_brute_force_shortest_cost(gg, data):
     g, edges = gg
-    s = data.draw(st.integers(0, len(g) - 1))
-    t = data.draw(st.integers(0, len(g) - 1))
+    s, t = ends(data, g)
     ref = floyd_warshall(len(g), edges)[s][t]
     for method in ("astar", "dijkstra"):
         r = shortest_path(g, s, t, method)  # type: ignore[arg-type]
@@ -79,8 +70,7 @@ def test_astar_and_dijkstra_find_the_brute_force_shortest_cost(gg, data):
 @given(graphs(), st.data())
 def test_steps_settle_each_vertex_once_with_its_final_cost(gg, data):
     g, edges = gg
-    s = data.draw(st.integers(0, len(g) - 1))
-    t = data.draw(st.integers(0, len(g) - 1))
+    s, t = ends(data, g)
     ref = floyd_warshall(len(g), edges)[s]
     for method in ("astar", "dijkstra"):
         steps, result = run(g, s, t, method)
