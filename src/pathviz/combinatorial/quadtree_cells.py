@@ -1,0 +1,145 @@
+"""Approximate cell decomposition: a quadtree over the bounds, cells free, full or mixed.
+
+The robot is taken as the disc of radius ``radius`` about its reference point (pathviz passes the
+footprint's circumscribed radius, so a free cell is free for every heading of any footprint).
+The quadtree splits the bounds rectangle into four equal rectangles, again and again, and marks
+each cell against the configuration-space obstacles, the obstacles grown by the disc and the
+band of width ``radius`` inside the bounds' edges:
+
+- free: every point of the cell is farther than ``radius`` from every obstacle (shapely's exact
+  polygon distance) and at least ``radius`` inside the bounds;
+- full: the cell lies inside the obstacles grown by an inscribed polygon of the disc (shapely's
+  buffer, whose vertices lie on the circle), or wholly in the edge band: no point is free;
+- mixed: neither; split again until ``depth``, where a mixed cell stays a leaf and is blocked.
+
+Free cells sharing a boundary segment of positive length are joined through their centres: the
+segment between the centres of two adjacent cells of a quadtree crosses their shared side (the
+smaller side lies within the larger, so the crossing is at most half the smaller side from its
+middle), so it lies in the two cells and is free. The search is complete at its depth: when no
+path joins the start's free cell to the goal's, none exists through free cells of this tree,
+and a deeper tree can open one only if a mixed cell borders the start's part (Choset et al.
+2005, 5.2; LaValle 2006, 6.3.2, approximate decompositions).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import IntEnum
+
+import numpy as np
+import shapely
+from numpy.typing import NDArray
+
+__all__ = ["CellState", "Quadtree", "decompose", "MAX_DEPTH"]
+
+MAX_DEPTH = 10
+
+
+class CellState(IntEnum):
+    FREE = 0
+    FULL = 1
+    MIXED = 2
+
+
+@dataclass(frozen=True, slots=True)
+class Quadtree:
+    """The leaves of a quadtree: ``boxes`` (N, 4) xmin, ymin, xmax, ymax in metres, ``state``
+    (N,) :class:`CellState` values and ``level`` (N,) the depth of each leaf (0: the bounds)."""
+
+    boxes: NDArray[np.float64]
+    state: NDArray[np.int8]
+    level: NDArray[np.int64]
+    depth: int
+
+    @property
+    def centres(self) -> NDArray[np.float64]:
+        return (self.boxes[:, :2] + self.boxes[:, 2:]) / 2
+
+    def count(self, state: CellState) -> int:
+        return int(np.count_nonzero(self.state == state))
+
+    def locate(self, point: NDArray[np.float64]) -> int:
+        """The leaf holding ``point`` (the lowest index where it lies on a shared side), or -1."""
+        b = self.boxes
+        inside = ((b[:, 0] <= point[0]) & (point[0] <= b[:, 2])
+                  & (b[:, 1] <= point[1]) & (point[1] <= b[:, 3]))
+        hits = np.flatnonzero(inside)
+        return int(hits[0]) if len(hits) else -1
+
+    def adjacent(self, among: NDArray[np.bool_] | None = None) -> NDArray[np.int64]:
+        """Pairs (E, 2), i < j, of leaves (of those marked in ``among``) sharing a side of
+        positive length."""
+        idx = np.flatnonzero(np.ones(len(self.boxes), bool) if among is None else among)
+        if len(idx) < 2:
+            return np.zeros((0, 2), dtype=np.int64)
+        boxes = self.boxes[idx]
+        tree = shapely.STRtree(shapely.box(*boxes.T))
+        a, b = tree.query(shapely.box(*boxes.T), predicate="intersects")
+        keep = a < b
+        a, b = a[keep], b[keep]
+        ox = np.minimum(boxes[a, 2], boxes[b, 2]) - np.maximum(boxes[a, 0], boxes[b, 0])
+        oy = np.minimum(boxes[a, 3], boxes[b, 3]) - np.maximum(boxes[a, 1], boxes[b, 1])
+        side = ((ox > 0) & (oy == 0)) | ((oy > 0) & (ox == 0))
+        return np.stack([idx[a[side]], idx[b[side]]], axis=1)
+
+
+def _classify(boxes: NDArray[np.float64], bounds: NDArray[np.float64], radius: float,
+              union: shapely.Geometry | None, grown: shapely.Geometry | None) -> NDArray[np.int8]:
+    inner = bounds + np.array([radius, radius, -radius, -radius])
+    in_band = ((boxes[:, 0] >= inner[0]) & (boxes[:, 1] >= inner[1])
+               & (boxes[:, 2] <= inner[2]) & (boxes[:, 3] <= inner[3]))
+    out_band = ((boxes[:, 2] < inner[0]) | (boxes[:, 3] < inner[1])
+                | (boxes[:, 0] > inner[2]) | (boxes[:, 1] > inner[3]))
+    geoms = shapely.box(*boxes.T)
+    if union is None or grown is None:
+        clear = np.ones(len(boxes), bool)
+        covered = np.zeros(len(boxes), bool)
+    else:
+        clear = shapely.distance(geoms, union) > radius
+        covered = shapely.contains(grown, geoms)
+    state = np.full(len(boxes), CellState.MIXED, dtype=np.int8)
+    state[clear & in_band] = CellState.FREE
+    state[covered | out_band] = CellState.FULL
+    return state
+
+
+def decompose(bounds: NDArray[np.float64] | list[float], obstacles: list[NDArray[np.float64]],
+              radius: float, depth: int) -> Quadtree:
+    """The quadtree of ``bounds`` (xmin, ymin, xmax, ymax) split to ``depth`` around the
+    ``obstacles`` ((k, 2) vertex arrays) grown by a disc of ``radius`` metres.
+
+    >>> qt = decompose([0, 0, 8, 8], [np.array([[3., 3.], [5., 3.], [5., 5.], [3., 5.]])],
+    ...                0.5, 3)
+    >>> qt.count(CellState.FREE) > 0 and qt.count(CellState.FULL) > 0
+    True
+    """
+    if not 0 <= depth <= MAX_DEPTH:
+        raise ValueError(f"depth must be within 0..{MAX_DEPTH}")
+    b = np.asarray(bounds, dtype=np.float64)
+    polys = [shapely.Polygon(o) for o in obstacles]
+    union = shapely.union_all(polys) if polys else None
+    grown = shapely.buffer(union, radius, quad_segs=8) if union is not None else None
+    if union is not None:
+        shapely.prepare(union)
+        shapely.prepare(grown)
+    units = 2 ** depth  # cell corners on the finest level's integer lattice: sides match exactly
+    ij = np.zeros((1, 2), dtype=np.int64)
+    out_boxes, out_state, out_level = [], [], []
+    for level in range(depth + 1):
+        size = units >> level
+        lo, hi = ij, ij + size
+        boxes = np.column_stack([b[0] + (b[2] - b[0]) * lo[:, 0] / units,
+                                 b[1] + (b[3] - b[1]) * lo[:, 1] / units,
+                                 b[0] + (b[2] - b[0]) * hi[:, 0] / units,
+                                 b[1] + (b[3] - b[1]) * hi[:, 1] / units])
+        state = _classify(boxes, b, radius, union, grown)
+        leaf = (state != CellState.MIXED) | (level == depth)
+        out_boxes.append(boxes[leaf])
+        out_state.append(state[leaf])
+        out_level.append(np.full(int(leaf.sum()), level, dtype=np.int64))
+        split = ij[~leaf]
+        half = size // 2
+        ij = (split[:, None, :] + np.array([[0, 0], [half, 0], [0, half], [half, half]])
+              ).reshape(-1, 2)
+    return Quadtree(np.concatenate(out_boxes), np.concatenate(out_state),
+                    np.concatenate(out_level), depth)
