@@ -21,6 +21,7 @@ from pathviz.web.errors import BodyLimit, ServeError, install_error_handlers
 from pathviz.web.gate import ComputeGate
 from pathviz.web.limits import RunLimiter
 from pathviz.web.routes import api, compare, docs, pages, scenarios, stream, teach
+from pathviz.web.routes import structures as structure_routes
 from pathviz.web.security import guard
 from pathviz.web.server import hosts_hint, server_config, with_bound_host
 from pathviz.web.settings import Settings
@@ -72,6 +73,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     install_error_handlers(app)
     app.mount("/static", StaticFiles(directory=static_dir, check_dir=False), name="static")
     docs.mount_assets(app)
+    app.include_router(structure_routes.router)
     for module in (api, compare, scenarios, stream, teach, docs, pages):
         app.include_router(module.router)
     return app
