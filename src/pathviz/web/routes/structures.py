@@ -9,13 +9,12 @@ from fastapi import APIRouter
 from pydantic import Field
 from starlette.concurrency import run_in_threadpool
 
-from pathviz.scenario import Scenario, ScenarioError, parse_scenario
 from pathviz.structures.hgrid import MAX_LEVELS
 from pathviz.structures.quadtrees import MAX_DEPTH
 from pathviz.web import structures
 from pathviz.web.errors import ERROR_RESPONSES
 from pathviz.web.jsonbody import JSONBodyRoute
-from pathviz.web.planning import InputError
+from pathviz.web.routes.teach import _run, _scenario  # the lesson endpoints' 422/413 wrapping
 from pathviz.web.schemas import SCENARIO_FIELD, Strict
 
 __all__ = ["router", "StructureRequest", "VolumesRequest", "CountsRequest"]
@@ -58,20 +57,6 @@ class CountsRequest(Strict):
     scenario: dict[str, Any] = SCENARIO_FIELD
     poses: list[Pose] = Field(min_length=1, max_length=5000,
                               description="The poses to replay, e.g. a run's checked poses")
-
-
-def _scenario(data: dict[str, Any]) -> Scenario:
-    try:
-        return parse_scenario(data)
-    except ScenarioError as exc:
-        raise InputError.from_scenario(exc) from None
-
-
-def _run(fn: Any, *args: Any) -> Any:
-    try:
-        return fn(*args)
-    except ScenarioError as exc:
-        raise InputError.from_scenario(exc, ()) from None
 
 
 @router.post("", responses=ERROR_RESPONSES)
