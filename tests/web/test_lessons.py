@@ -14,19 +14,21 @@ from pathviz.web.routes.pages import lesson_list
 
 pytestmark = pytest.mark.timeout(30)
 
-SLUGS = ["what-is-planning", "robot-models", "configuration-space", "collision-detection", "prm",
-         "rrt", "rrt-connect", "est", "dubins", "reeds-shepp"]
+SLUGS = ["what-is-planning", "robot-models", "configuration-space", "collision-detection",
+         "cell-decomposition", "voronoi-roadmap", "prm", "rrt", "rrt-connect", "est", "dubins",
+         "reeds-shepp", "trailer"]
 CORE = SLUGS[:4]
+CHECKED = [*CORE, "cell-decomposition", "voronoi-roadmap"]  # pages checked for links and CSP
 
 
-def test_registry_lists_the_ten_lessons_in_order_with_both_languages():
+def test_registry_lists_the_lessons_in_order_with_both_languages():
     assert [les.slug for les in LESSONS] == SLUGS
-    assert [les.order for les in LESSONS] == list(range(1, 11))
+    assert [les.order for les in LESSONS] == list(range(1, len(SLUGS) + 1))
     for les in LESSONS:
         assert set(les.title) == set(les.summary) == set(LANGS)
         assert all(les.title.values()) and all(les.summary.values())
         assert les.seed_chapter and les.sources
-    assert find("prm") is LESSONS[4] and find("nope") is None
+    assert find("prm") is LESSONS[6] and find("nope") is None
 
 
 def test_core_lessons_are_written_in_both_languages(templates_dir):
@@ -77,7 +79,7 @@ def test_a_new_template_publishes_its_lesson(make_app, templates_dir):
         assert c.get("/cs/tutorials/prm").status_code == 404
 
 
-@pytest.mark.parametrize("slug", CORE)
+@pytest.mark.parametrize("slug", CHECKED)
 @pytest.mark.parametrize("lang", LANGS)
 def test_lesson_page_links_its_translation(client, slug, lang):
     r = client.get(lesson_url(slug, lang))
@@ -92,7 +94,7 @@ def test_lesson_page_links_its_translation(client, slug, lang):
     assert find(slug).title[lang] in html
 
 
-@pytest.mark.parametrize("slug", CORE)
+@pytest.mark.parametrize("slug", CHECKED)
 @pytest.mark.parametrize("lang", LANGS)
 def test_lessons_have_no_inline_scripts_or_handlers(client, slug, lang):
     html = client.get(lesson_url(slug, lang)).text
@@ -111,7 +113,7 @@ def test_unknown_lessons_are_404(client, path):
 
 def test_lesson_list_marks_what_is_written(templates_dir):
     rows = lesson_list(templates_dir, "cs")
-    assert [r["order"] for r in rows] == list(range(1, 11))
+    assert [r["order"] for r in rows] == list(range(1, len(SLUGS) + 1))
     assert rows[0]["url"] == "/cs/tutorials/what-is-planning"
     assert rows[0]["title"] == "Co je plánování cesty"
 

@@ -4,7 +4,10 @@
 // id="lesson-titles">.
 
 const ROBOT = { holonomic: "configuration-space", diff_drive: "robot-models", dubins: "dubins", reeds_shepp: "reeds-shepp", trailer: "robot-models" };
-const PLANNER = { prm: "prm", rrt: "rrt", "rrt-connect": "rrt-connect", est: "est" };
+const PLANNER = {
+  prm: "prm", rrt: "rrt", "rrt-connect": "rrt-connect", est: "est",
+  trapezoid: "cell-decomposition", quadtree: "cell-decomposition", voronoi: "voronoi-roadmap", visibility_graph: "voronoi-roadmap",
+};
 
 function written() {
   try {
