@@ -1,0 +1,107 @@
+"""The two-machine rehearsal of docs/deployment.md: two ``pathviz serve`` processes on two ports
+sharing one PostgreSQL database, nginx on a third port in front of them (WebSockets upgraded).
+
+A scene saved through either process (or the proxy) loads through the other; both processes
+answer through the proxy; a run streams through the proxy with the events a direct connection
+gets for the same seed; the proxy keeps the Host, so a page from another site still cannot
+open a socket.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+from typing import Any
+
+import httpx
+import pytest
+from websockets.exceptions import InvalidStatus
+from websockets.sync.client import connect
+
+from deploy import Nginx, free_ports, site_conf, start_pathviz, stop, wait_pathviz
+from pathviz.web.catalog import example_json
+
+pytestmark = pytest.mark.timeout(120)
+PARAMS = {"max_nodes": 300, "time_limit": 5.0}
+
+
+@pytest.fixture(scope="module")
+def deployment(postgres, tmp_path_factory) -> Any:
+    if shutil.which("nginx") is None and not os.path.exists("/usr/sbin/nginx"):
+        msg = "nginx is not installed (apt-get install -y nginx)"
+        pytest.fail(msg) if os.environ.get("CI") else pytest.skip(msg)
+    folder = tmp_path_factory.mktemp("deployment")
+    db = postgres.url("deploy")
+    a, b, proxy = free_ports(3)
+    procs = [start_pathviz(port, db, folder) for port in (a, b)]
+    nginx = Nginx(folder / "nginx", site_conf(proxy, [a, b]))
+    try:
+        for proc, port in zip(procs, (a, b), strict=True):
+            wait_pathviz(proc, port)
+        nginx.start(proxy)
+        yield {"a": f"127.0.0.1:{a}", "b": f"127.0.0.1:{b}", "proxy": f"127.0.0.1:{proxy}",
+               "procs": procs}
+    finally:
+        nginx.stop()
+        for proc in procs:
+            stop(proc)
+
+
+def _save(host: str, seed: int) -> str:
+    body = {"scenario": example_json("open_holonomic"), "planner": "rrt", "params": PARAMS,
+            "seed": seed}
+    r = httpx.post(f"http://{host}/api/scenarios", json=body, timeout=10)
+    assert r.status_code == 201, r.text
+    return str(r.json()["id"])
+
+
+def _seed(host: str, sid: str) -> int:
+    r = httpx.get(f"http://{host}/api/scenarios/{sid}", timeout=10)
+    assert r.status_code == 200, r.text
+    return int(r.json()["seed"])
+
+
+def test_a_scene_saved_through_one_process_loads_through_the_other(deployment):
+    a, b, proxy = deployment["a"], deployment["b"], deployment["proxy"]
+    assert _seed(b, _save(a, 11)) == 11 and _seed(a, _save(b, 12)) == 12
+    sid = _save(proxy, 13)
+    assert _seed(a, sid) == _seed(b, sid) == 13
+    assert httpx.get(f"http://{proxy}/s/{sid}", timeout=10).status_code == 200
+    for _ in range(4):  # the proxy spreads requests over both processes
+        assert _seed(proxy, sid) == 13
+    served = [proc.log.read_text().count(f"/api/scenarios/{sid}") for proc in deployment["procs"]]
+    assert min(served) >= 2, served  # 1 direct load each, at least 1 through the proxy
+
+
+def _run(host: str, origin: str | None = None) -> list[dict[str, Any]]:
+    """A seeded RRT run over ``/ws/plan`` at ``host``: every message up to ``done``."""
+    got: list[dict[str, Any]] = []
+    with connect(f"ws://{host}/ws/plan", origin=origin, open_timeout=10) as ws:  # type: ignore[arg-type]
+        ws.send(json.dumps({"type": "plan", "scenario": example_json("open_holonomic"),
+                            "planner": "rrt", "params": PARAMS, "seed": 3}))
+        while not got or (got[-1]["type"], got[-1].get("state")) != ("state", "done"):
+            got.append(json.loads(ws.recv(timeout=20)))
+    return got
+
+
+def _events(messages: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    out = []
+    for m in messages:
+        for e in m.get("events", []) if m["type"] == "events" else []:
+            out.append({k: v for k, v in e.items() if k not in ("stats", "elapsed_s")})
+    return out
+
+
+def test_a_websocket_run_streams_through_the_proxy(deployment):
+    proxy = deployment["proxy"]
+    through = _run(proxy, origin=f"http://{proxy}")
+    result = next(m for m in through if m["type"] == "result")
+    assert result["status"] == "solved" and result["solution"]["poses"]
+    assert _events(through) == _events(_run(deployment["b"]))  # frames arrive whole, in order
+
+
+def test_the_proxy_keeps_the_origin_check(deployment):
+    with pytest.raises(InvalidStatus) as refused:
+        _run(deployment["proxy"], origin="http://elsewhere.example")
+    assert refused.value.response.status_code == 403
