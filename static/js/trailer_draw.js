@@ -43,13 +43,14 @@ function addOutline(path, pts) {
   path.closePath();
 }
 
-/** Trailer outline and hitch bar at `pose` into `path` (world coordinates). */
-function addTrailer(path, robot, pose) {
+/** The trailer's outline at `pose` into `path`, its hitch bar into `bars` (world coordinates;
+ * apart, so that filling the outlines never fills, or with the winding rule cuts, a bar's triangle). */
+function addTrailer(path, robot, pose, bars = path) {
   const t = trailerPlacement(pose, robot.trailer);
   addOutline(path, placePoints([t.axle[0], t.axle[1], t.theta], robot.trailer.footprint));
-  path.moveTo(pose[0], pose[1]);
-  path.lineTo(t.hitch[0], t.hitch[1]);
-  path.lineTo(t.axle[0], t.axle[1]);
+  bars.moveTo(pose[0], pose[1]);
+  bars.lineTo(t.hitch[0], t.hitch[1]);
+  bars.lineTo(t.axle[0], t.axle[1]);
 }
 
 function strokeWorld(ctx, cam, path, color, widthPx, fillAlpha = 0) {
@@ -98,15 +99,17 @@ export function paintTrailerPath(ctx, cam, poses, robot) {
   let length = 0;
   for (let i = 1; i < poses.length; i++) length += Math.hypot(poses[i][0] - poses[i - 1][0], poses[i][1] - poses[i - 1][1]);
   const picks = pathBodies(poses, max, Math.max(2.5, length / 14));
-  const plain = new Path2D(), limited = new Path2D();
+  const plain = new Path2D(), limited = new Path2D(), plainBars = new Path2D(), limitedBars = new Path2D();
   for (const i of picks) {
     const p = poses[i];
-    const into = limitState(p[3] ?? 0, max) === "ok" ? plain : limited;
-    addOutline(into, placePoints(p, robot.footprint));
-    addTrailer(into, robot, p);
+    const ok = limitState(p[3] ?? 0, max) === "ok";
+    addOutline(ok ? plain : limited, placePoints(p, robot.footprint));
+    addTrailer(ok ? plain : limited, robot, p, ok ? plainBars : limitedBars);
   }
   strokeWorld(ctx, cam, plain, COLORS.sample, 1.25, 0.12);
+  strokeWorld(ctx, cam, plainBars, COLORS.sample, 1.25);
   strokeWorld(ctx, cam, limited, LIMITED, 2.5, 0.18);
+  strokeWorld(ctx, cam, limitedBars, LIMITED, 2.5);
   for (const i of picks) {
     if (limitState(poses[i][3] ?? 0, max) === "ok") continue;
     const { hitch } = trailerPlacement(poses[i], robot.trailer);
