@@ -74,3 +74,29 @@ def test_connections_the_server_dropped_are_replaced_unseen(postgres):
         assert store.load(sid) == {"a": 1}
     finally:
         store.close()
+
+
+def test_the_database_may_come_from_the_environment_over_a_unix_socket(postgres, monkeypatch,
+                                                                       make_app):
+    """The form docs/deployment.md uses: no host name, the socket's folder as ``host``."""
+    url = (f"postgresql:///postgres?host={postgres.root}&port={postgres.port}"
+           f"&user={postgres.user}")
+    monkeypatch.setenv("PATHVIZ_DATABASE_URL", url)
+    app = make_app()  # its SQLite file is set too: the URL wins
+    try:
+        assert app.state.store.path == url
+        sid = app.state.store.save({"via": "socket"})
+        over_tcp = ScenarioStore(postgres.base_url)
+        assert over_tcp.load(sid) == {"via": "socket"}
+        over_tcp.close()
+    finally:
+        app.state.store.close()
+
+
+def test_a_database_url_must_be_postgresql():
+    from pydantic import ValidationError
+
+    from pathviz.web.settings import Settings
+
+    with pytest.raises(ValidationError, match="postgresql://"):
+        Settings(database_url="mysql://db/pathviz")

@@ -11,7 +11,7 @@ a server it cannot reach or log in to and a ``scenarios`` table that is not path
 from __future__ import annotations
 
 from pathlib import Path
-from urllib.parse import parse_qsl, urlencode, urlsplit, urlunsplit
+from urllib.parse import urlsplit
 
 import psycopg
 from psycopg.conninfo import conninfo_to_dict, make_conninfo
@@ -34,17 +34,22 @@ _HINT = ("check the URL given to --db (or PATHVIZ_DATABASE_URL): that the server
 
 
 def redact(url: str) -> str:
-    """``url`` without its password, to be shown in messages and logs.
+    """``url`` without its password, to be shown in messages and logs; otherwise as given.
 
     >>> redact("postgresql://ann:secret@db:5432/pv?password=x&sslmode=require")
     'postgresql://ann@db:5432/pv?sslmode=require'
+    >>> redact("postgresql:///pv?host=/var/run/postgresql")
+    'postgresql:///pv?host=/var/run/postgresql'
     """
     parts = urlsplit(url)
-    netloc = parts.netloc.rpartition("@")
-    user = netloc[0].partition(":")[0]
-    query = urlencode([(k, v) for k, v in parse_qsl(parts.query) if k != "password"])
-    return urlunsplit(parts._replace(netloc=f"{user}@{netloc[2]}" if user else netloc[2],
-                                     query=query))
+    pairs = parts.query.split("&") if parts.query else []
+    kept = [p for p in pairs if not p.lower().startswith("password=")]
+    if parts.password is None and len(kept) == len(pairs):
+        return url
+    userinfo, at, hostport = parts.netloc.rpartition("@")
+    netloc = f"{userinfo.partition(':')[0]}{at}{hostport}"
+    query = f"?{'&'.join(kept)}" if kept else ""
+    return f"{parts.scheme}://{netloc}{parts.path}{query}"
 
 
 def _conninfo(url: str, timeout_s: float) -> str:
