@@ -27,6 +27,8 @@ def test_planners_see_only_the_planning_space():
             if mod.startswith("pathviz.planners") or not mod.startswith("pathviz"):
                 assert mod not in ("shapely",), f"{f.name} imports {mod}"
                 continue
+            if mod.startswith("pathviz.combinatorial."):
+                continue  # the combinatorial methods' geometry, built beside the planners
             assert mod in ALLOWED_IN_PLANNERS, f"{f.name} imports {mod}"
 
 

@@ -26,6 +26,8 @@ __all__ = [
     "EdgeAdded",
     "EdgeRejected",
     "NodeExpanded",
+    "CellAdded",
+    "FrontierPushed",
     "TreesConnected",
     "Rewired",
     "CostImproved",
@@ -151,6 +153,39 @@ class NodeExpanded(Event):
 
 
 @dataclass(frozen=True, slots=True)
+class CellAdded(Event):
+    """A cell of a decomposition of the workspace: its outline (metres, counter-clockwise), and
+    whether it is ``free``, ``full`` (inside the grown obstacles) or ``mixed``; ``depth`` is its
+    level in a hierarchy of cells (None for a decomposition without one)."""
+
+    type: ClassVar[str] = "cell"
+    id: int
+    polygon: tuple[tuple[float, float], ...]
+    state: str = "free"
+    depth: int | None = None
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"type": self.type, "id": self.id, "polygon": [list(p) for p in self.polygon],
+                "state": self.state, "depth": self.depth}
+
+
+@dataclass(frozen=True, slots=True)
+class FrontierPushed(Event):
+    """A graph search put roadmap vertex ``id`` on its frontier, or lowered its cost there: cost
+    ``g`` from the start through ``parent`` (None for the start), and ``f`` = g + the heuristic
+    (f = g for Dijkstra)."""
+
+    type: ClassVar[str] = "frontier"
+    id: int
+    g: float
+    f: float
+    parent: int | None = None
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"type": self.type, "id": self.id, "g": self.g, "f": self.f, "parent": self.parent}
+
+
+@dataclass(frozen=True, slots=True)
 class TreesConnected(Event):
     """The start tree's node ``a`` and the goal tree's node ``b`` were joined by ``path``."""
 
@@ -230,5 +265,5 @@ class Finished(Event):
 
 
 EVENT_TYPES: tuple[type[Event], ...] = (SampleDrawn, NodeAdded, EdgeAdded, EdgeRejected,
-                                        NodeExpanded, TreesConnected, Rewired, CostImproved,
-                                        SolutionFound, Finished)
+                                        NodeExpanded, CellAdded, FrontierPushed, TreesConnected,
+                                        Rewired, CostImproved, SolutionFound, Finished)

@@ -22,9 +22,14 @@ class Param:
     high: float | None = None
     description: str = ""
     unit: str = ""
+    choices: tuple[str, ...] = ()  # a ``str`` parameter: the values it takes
 
     def check(self, value: Any) -> Any:
         loc = ["params", self.name]
+        if self.kind is str:
+            if value not in self.choices:
+                raise ScenarioError.at(loc, f"must be one of {', '.join(self.choices)}")
+            return value
         if self.kind is bool:
             if not isinstance(value, bool):
                 raise ScenarioError.at(loc, "must be true or false")
@@ -45,7 +50,7 @@ class Param:
     def to_dict(self) -> dict[str, Any]:
         return {"name": self.name, "type": self.kind.__name__, "default": self.default,
                 "min": self.low, "max": self.high, "description": self.description,
-                "unit": self.unit}
+                "unit": self.unit, **({"choices": list(self.choices)} if self.choices else {})}
 
 
 def resolve(specs: tuple[Param, ...], values: Mapping[str, Any] | None) -> dict[str, Any]:
@@ -68,6 +73,8 @@ def parse_assignment(text: str, specs: tuple[Param, ...]) -> tuple[str, Any]:
         known = ", ".join(sorted(by_name))
         raise ScenarioError.at(["params", name], f"expected NAME=VALUE with NAME one of {known}")
     kind = by_name[name].kind
+    if kind is str:
+        return name, by_name[name].check(raw.strip())
     if kind is bool:
         low = raw.strip().lower()
         if low not in ("true", "false", "1", "0", "yes", "no", "on", "off"):

@@ -40,7 +40,7 @@ class Setup:
 
 def get_planner(name: str) -> type[Planner]:
     try:
-        return PLANNERS[name.replace("_", "-")]
+        return PLANNERS[name] if name in PLANNERS else PLANNERS[name.replace("_", "-")]
     except KeyError:
         known = ", ".join(sorted(PLANNERS))
         raise ScenarioError.at(["planner"], f"unknown planner {name!r} (known: {known})") from None

@@ -25,7 +25,7 @@ import numpy as np
 import shapely
 from numpy.typing import NDArray
 
-__all__ = ["QUAD_SEGS", "MARGIN", "grown_radius", "free_space", "rings"]
+__all__ = ["QUAD_SEGS", "MARGIN", "grown_radius", "free_space", "rings", "holds"]
 
 QUAD_SEGS = 4
 MARGIN = 1e-6
@@ -73,3 +73,8 @@ def rings(free: shapely.Geometry) -> list[NDArray[np.float64]]:
         for ring in (p.exterior, *p.interiors):
             out.append(np.asarray(ring.coords, dtype=np.float64)[:-1])
     return out
+
+
+def holds(free: shapely.Geometry, x: float, y: float) -> bool:
+    """Whether the point ``(x, y)`` lies in ``free`` or on its boundary."""
+    return bool(shapely.intersects_xy(free, x, y))

@@ -11,8 +11,11 @@ from pathviz.planners.prm_star import PRMStar
 from pathviz.planners.rrt import RRT
 from pathviz.planners.rrt_connect import RRTConnect
 from pathviz.planners.rrt_star import RRTStar
+from pathviz.planners.trapezoid import Trapezoid
+from pathviz.planners.visibility_graph import VisibilityGraph
 
 __all__ = ["Planner", "PLANNERS"]
 
 PLANNERS: dict[str, type[Planner]] = {
-    p.name: p for p in (PRM, RRT, RRTConnect, EST, RRTStar, PRMStar, KPIECE, HybridAStar)}
+    p.name: p for p in (PRM, RRT, RRTConnect, EST, RRTStar, PRMStar, KPIECE, HybridAStar,
+                        Trapezoid, VisibilityGraph)}

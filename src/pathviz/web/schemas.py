@@ -173,12 +173,16 @@ class ParamInfo(BaseModel):
     unit: str
     label: str | None = Field(default=None, description="A label in the asked language "
                               "(?lang=cs); absent: the name, as words")
+    choices: list[str] | None = Field(default=None, description="The values a parameter of "
+                                      "type str takes; absent for numbers and booleans")
 
     @model_serializer(mode="wrap")
     def _drop_no_label(self, handler: SerializerFunctionWrapHandler) -> dict[str, Any]:
         out: dict[str, Any] = handler(self)
         if out.get("label") is None:
             out.pop("label", None)  # English: the applet words the name itself
+        if out.get("choices") is None:
+            out.pop("choices", None)
         return out
 
 

@@ -7,7 +7,9 @@ test says so. Parameter labels are keyed by the parameter's name.
 
 from __future__ import annotations
 
-from pathviz.web.i18n.cs_planners import PARAM_LABELS, PLANNER_TEXTS
+from pathviz.web.i18n.cs_graph_planners import GRAPH_PARAM_LABELS, GRAPH_PLANNER_TEXTS
+from pathviz.web.i18n.cs_planners import PARAM_LABELS as _LABELS
+from pathviz.web.i18n.cs_planners import PLANNER_TEXTS
 
 __all__ = ["TEXTS", "PARAM_LABELS"]
 
@@ -38,4 +40,5 @@ _SCENES: dict[str, str] = {
         "nezalomila.",
 }
 
-TEXTS: dict[str, str] = {**_SCENES, **PLANNER_TEXTS}
+TEXTS: dict[str, str] = {**_SCENES, **PLANNER_TEXTS, **GRAPH_PLANNER_TEXTS}
+PARAM_LABELS: dict[str, str] = {**_LABELS, **GRAPH_PARAM_LABELS}
