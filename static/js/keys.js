@@ -35,6 +35,7 @@ export const SHORTCUTS = [
   { keys: ["k"], command: "overlayChecks", label: "Overlay: collision checks of the last motion" },
   { keys: ["b"], command: "overlayBounds", label: "Overlay: bounding volumes" },
   { keys: ["j"], command: "overlayRejected", label: "Keep every rejected motion drawn" },
+  { keys: ["u"], command: "overlayStructures", label: "Collision structures: none, uniform grid, hierarchical grid, quadtree (cycles)" },
   { keys: ["t"], command: "overlayTrailers", label: "Overlay: the trailer at every node (car with trailer)" },
   { keys: ["m"], command: "presenter", label: "Presenter mode: full screen, large drawing (M or Esc leaves)" },
 ];

@@ -26,6 +26,7 @@ import { defaultScenario, normalizeScenario, scenarioProblems, setBounds, setPos
 import { loadSession } from "./storage.js";
 import { localize, t } from "./strings.js";
 import { Tools } from "./tools.js";
+import { structuresRoom } from "./structures.js";
 import { trailerRoom } from "./trailer_room.js";
 import { draw } from "./view.js";
 
@@ -164,6 +165,8 @@ async function boot() {
   Object.assign(commands, room.commands, { escape: room.escape(commands.escape) });
   const trailer = trailerRoom(root, app);
   Object.assign(commands, trailer.commands);
+  const structures = structuresRoom(root, app);
+  Object.assign(commands, structures.commands);
   root.addEventListener("click", (e) => {
     const b = e.target.closest("button");
     if (!b || b.disabled) return;
@@ -215,6 +218,7 @@ async function boot() {
     runner.tick(now, dt);
     requery.tick(now);
     trailer.update(app.state);
+    structures.update(app.state, app.camera);
     tools.sync();
     const st = app.state;
     st.now = now;
@@ -298,6 +302,8 @@ async function boot() {
     get presenter() { return root.dataset.presenter ?? "off"; },
     get drawScale() { return STYLE.scale; },
     get keptRejected() { return room.keptRejected(); },
+    /** The collision structures panel: kind, volume and the server's last answers. */
+    get structures() { return structures.snapshot(); },
     get tourStep() { return room.tour.open ? room.tour.step : null; },
     /** Milliseconds of work in each of the last frames (up to 32768), oldest first. */
     get frameWork() {

@@ -184,6 +184,22 @@ const STRINGS = {
     "hitch.title": "Úhel závěsu", "hitch.label": "Úhel závěsu",
     "hitch.text": "úhel závěsu {deg}°, mez zalomení ±{lim}°", "hitch.short": "β {deg}° z ±{lim}°",
     "hitch.near_limit": "blízko meze zalomení", "hitch.at_limit": "na mezi zalomení",
+    // collision structures panel (structures.js)
+    "structures": "Struktury pro detekci kolizí", "structures.partition": "Rozdělení prostoru (U)",
+    "structures.none": "žádné", "structures.grid": "pravidelná mřížka", "structures.hgrid": "hierarchická mřížka",
+    "structures.quadtree": "quadtree (kvadrantový strom)", "structures.cell": "Strana buňky (m)",
+    "structures.cell.title": "Prázdné: 1/16 delší strany scény; u hierarchické mřížky strana nejjemnější úrovně",
+    "structures.levels": "Úrovně", "structures.threshold": "Práh dělení (překážek v listu)", "structures.depth": "Největší hloubka",
+    "structures.pointer": "Dotaz pro robota pod ukazatelem (jinak ve startu)", "structures.volume": "Obalová tělesa",
+    "volume.aabb": "osově zarovnaný obdélník (AABB)", "volume.obb": "orientovaný obdélník (OBB)", "volume.circle": "kružnice",
+    "volume.hull": "konvexní obálka", "volume.discs": "pokrytí kruhy",
+    "structures.count": "Spočítat testy úzké fáze", "structures.count.title": "Přehrát kontrolované konfigurace posledního běhu proti každému druhu obalového tělesa",
+    "structures.col.volume": "obalové těleso", "structures.col.pairs": "propuštěné testy", "structures.col.wasted": "zbytečně", "structures.col.poses": "konfigurace",
+    "structures.query": "navštíveno buněk: {cells}; překážek v úzké fázi: {candidates}; kolidujících: {colliding}",
+    "structures.error": "odmítnuto: {message}", "structures.exact": "kolidující (přesně)",
+    "structures.counts_caption": "{poses} kontrolovaných konfigurací posledního běhu (z {total}) proti {obstacles} překážkám: {pairs} dvojic",
+    "structures.no_run": "nejprve spusťte plánovač: počty přehrávají jeho kontrolované konfigurace",
+    "key.overlayStructures": "Struktury pro detekci kolizí: žádné, pravidelná mřížka, hierarchická mřížka, quadtree (dokola)",
   },
 };
 

@@ -1,0 +1,105 @@
+"""The collision structures panel over the applet's scene, and the collision lesson's additions."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from typing import Any
+
+import pytest
+import shapely
+from playwright.sync_api import expect
+
+from .conftest import Applet
+from .pages import module_applet
+
+LAYER_INK = """() => { const c = document.getElementById('structures-layer');
+  const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+  let n = 0; for (let i = 3; i < d.length; i += 4) if (d[i]) n++; return n; }"""
+
+
+@pytest.fixture(scope="module")
+def page(chromium: Any, live_server: str) -> Iterator[Applet]:
+    yield from module_applet(chromium, live_server)
+
+
+def _structures(a: Applet) -> dict[str, Any]:
+    return a.get("structures")
+
+
+def test_partitions_volumes_and_the_pointer_query_are_drawn(page: Applet) -> None:
+    a = page
+    a.open_example("maze_holonomic")
+    assert a.get("structures.kind") == ""
+    assert a.page.evaluate(LAYER_INK) == 0
+    a.page.locator("#scene").focus()
+    a.page.keyboard.press("u")  # the key cycles: uniform grid first, and opens the panel
+    a.wait("p.structures.partition && p.structures.partition.kind === 'grid'")
+    assert a.page.locator("#structures-panel").evaluate("d => d.open")
+    grid = _structures(a)["partition"]
+    sc = a.get("scenario")
+    polys = [shapely.Polygon(o) for o in sc["obstacles"]]
+    for cell in grid["cells"]:
+        assert cell["obstacles"] == [j for j, p in enumerate(polys)
+                                     if p.intersects(shapely.box(*cell["box"]))]
+    assert a.page.evaluate(LAYER_INK) > 1000
+    assert "cells visited" in a.page.locator("#structure-summary").inner_text()
+
+    a.page.select_option("#structure-kind", "quadtree")
+    expect(a.page.locator("#structure-threshold")).to_be_visible()
+    expect(a.page.locator("#structure-cell")).to_be_hidden()
+    a.wait("p.structures.partition && p.structures.partition.kind === 'quadtree'")
+    coarse = len(_structures(a)["partition"]["cells"])
+    a.page.locator("#structure-threshold").fill("1")
+    a.wait(f"p.structures.partition.params.max_objects === 1 "
+           f"&& p.structures.partition.cells.length > {coarse}")
+
+    a.page.select_option("#volume-kind", "obb")
+    a.wait("p.structures.volumes && p.structures.volumes.kind === 'obb'")
+    vols = _structures(a)["volumes"]
+    assert len(vols["robot"]) == 2 and len(vols["obstacles"]) == len(sc["obstacles"])
+
+    a.page.check("#structure-pointer")
+    inside = polys[2].representative_point()
+    a.page.mouse.move(*a.xy(inside.x, inside.y))
+    a.wait("p.structures.partition.query.colliding.includes(2) "
+           "&& p.structures.volumes.poses.length === 1")
+    q = _structures(a)["partition"]["query"]
+    assert abs(q["pose"][0] - inside.x) < 0.2 and abs(q["pose"][1] - inside.y) < 0.2
+    assert set(q["colliding"]) <= set(q["candidates"])
+    a.screenshot("structures-quadtree-obb")
+
+
+def test_counts_after_a_run_fill_the_table(page: Applet) -> None:
+    a = page
+    a.page.uncheck("#structure-pointer")
+    a.set_speed(None)
+    a.command("run")
+    a.wait("p.mode === 'done'", timeout=30_000)
+    a.page.click("#structure-count")
+    a.page.wait_for_selector("#structure-counts[data-state=done]")
+    counts = _structures(a)["counts"]
+    rows = a.page.locator("#structure-counts tbody tr")
+    assert rows.count() == 6
+    assert rows.evaluate_all("rs => rs.map(r => r.dataset.kind)") == [
+        "aabb", "obb", "circle", "hull", "discs", "exact"]
+    exact = counts["exact"]["pairs"]
+    nodes = sum(1 for e in a.get("events") if e["type"] in ("node", "rejected"))
+    assert counts["poses"] >= nodes > 0
+    for v in counts["volumes"]:
+        assert v["pairs"] >= exact and v["wasted"] == v["pairs"] - exact
+    hull = next(v for v in counts["volumes"] if v["kind"] == "hull")
+    assert all(hull["pairs"] <= v["pairs"] for v in counts["volumes"] if v["kind"] != "discs")
+    a.page.locator("#structure-counts").scroll_into_view_if_needed()
+    a.screenshot("structures-counts")
+
+
+def test_czech_panel(chromium: Any, live_server: str) -> None:
+    for a in module_applet(chromium, live_server):
+        a.open("/cs/")
+        assert a.page.locator("#structures-panel summary").inner_text() == \
+            "Struktury pro detekci kolizí"
+        a.page.locator("#structures-panel summary").click()
+        a.page.select_option("#structure-kind", "hgrid")
+        a.wait("p.structures.partition && p.structures.partition.kind === 'hgrid'")
+        assert "navštíveno buněk" in a.page.locator("#structure-summary").inner_text()
+        a.screenshot("structures-hgrid-cs")
