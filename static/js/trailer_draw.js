@@ -81,8 +81,9 @@ export function paintNodeTrailers(ctx, cam, run, robot) {
   }
   ctx.globalAlpha = 0.45;
   for (const [tree, path] of byTree) strokeWorld(ctx, cam, path, COLORS.tree[tree] ?? "#000", 1);
+  ctx.globalAlpha = 0.7;
+  strokeWorld(ctx, cam, limited, LIMITED, 1);
   ctx.globalAlpha = 1;
-  strokeWorld(ctx, cam, limited, LIMITED, 1.5);
   return shown.length;
 }
 

@@ -3,7 +3,7 @@
 // written lessons ({slug: title}) come from the page in <script type="application/json"
 // id="lesson-titles">.
 
-const ROBOT = { holonomic: "configuration-space", diff_drive: "robot-models", dubins: "dubins", reeds_shepp: "reeds-shepp", trailer: "robot-models" };
+const ROBOT = { holonomic: "configuration-space", diff_drive: "robot-models", dubins: "dubins", reeds_shepp: "reeds-shepp", trailer: "trailer" };
 const PLANNER = {
   prm: "prm", rrt: "rrt", "rrt-connect": "rrt-connect", est: "est",
   trapezoid: "cell-decomposition", quadtree: "cell-decomposition", voronoi: "voronoi-roadmap", visibility_graph: "voronoi-roadmap",

@@ -21,6 +21,8 @@ export const TRAILER_WORDS = {
     "trailer.ask": "Will the hitch angle grow or shrink if we reverse now, with this steering, for {h} s?",
     "trailer.grow": "It grows", "trailer.shrink": "It shrinks",
     "trailer.result": "Reversing, the hitch angle went from {a}° to {b}°.",
+    "trailer.node_gauge": "Hitch angle β of the latest node",
+    "trailer.nodes": "Trailers at the nodes",
     "trailer.plot": "The hitch angle over time: from {a}° to {b}° in {t} s; the jack-knife limit is ±{lim}°.",
   },
   cs: {
@@ -43,6 +45,8 @@ export const TRAILER_WORDS = {
     "trailer.ask": "Zvětší se, nebo zmenší úhel závěsu, když teď s tímto natočením kol budeme {h} s couvat?",
     "trailer.grow": "Zvětší se", "trailer.shrink": "Zmenší se",
     "trailer.result": "Při couvání se úhel závěsu změnil z {a}° na {b}°.",
+    "trailer.node_gauge": "Úhel závěsu β posledního uzlu",
+    "trailer.nodes": "Přívěsy v uzlech",
     "trailer.plot": "Úhel závěsu v čase: z {a}° na {b}° za {t} s; mez zalomení je ±{lim}°.",
   },
 };
