@@ -47,6 +47,10 @@ OPTIMAL_CASES = [("maze_holonomic", "holonomic"), ("maze_diff_drive", "diff_driv
                  ("open_dubins", "dubins"), ("parallel_parking_reeds_shepp", "reeds_shepp")]
 # Planners for the cars only: swept over the car cases below.
 CAR = {"hybrid-astar": ("hybrid-astar", {})}
+# The combinatorial planners, for the holonomic robot and the differential drive: swept over
+# their cases (deterministic, so one seed; both resolutions).
+# Cars' outlines turned holonomic have a circumscribed disc too large for their scenes.
+GRAPH = {"trapezoid": ("trapezoid", {}), "visibility_graph": ("visibility_graph", {})}
 # (example, model): each bundled example with its own robot, and turned into other robots where
 # the result is solvable (found by these planners at both seeds).
 CASES = [
@@ -63,6 +67,8 @@ CASES = [
     ("dead_end_uturn_reeds_shepp", "reeds_shepp"),
 ]
 UNSOLVABLE = [("dead_end_uturn_dubins", "dubins")]
+GRAPH_CASES = [c for c in CASES if c[1] in ("holonomic", "diff_drive")
+               and c[0] not in ("parallel_parking_reeds_shepp", "narrow_passage_reeds_shepp")]
 RUNS = [(1, 0.1), (2, 0.25)]  # (seed, resolution)
 BUDGET = {"time_limit": 120.0, "max_nodes": 20_000}
 
@@ -102,7 +108,7 @@ def event_problems(scenario: Any, events: list[Event]) -> list[str]:
 def run(scenario: Any, variant: str, seed: int, params: dict[str, Any]
         ) -> tuple[list[Event], SolutionFound | None]:
     """The run's events (shortcutting off) and, if solved, its path shortcut."""
-    planner, own = {**VARIANTS, **OPTIMAL, **CAR}[variant]
+    planner, own = {**VARIANTS, **OPTIMAL, **CAR, **GRAPH}[variant]
     s = setup(scenario, planner, {**own, **BUDGET, **params, "shortcut": False}, seed)
     events = list(run_setup(s))
     raw = events[-2] if len(events) > 1 else None
@@ -141,6 +147,12 @@ def test_optimal_planners_paths_are_valid(name: str, model: str, variant: str) -
 @pytest.mark.parametrize("name,model", [c for c in CASES if c[1] in ("dubins", "reeds_shepp")
                                         and c != ("maze_reeds_shepp", "reeds_shepp")])
 def test_car_planners_paths_are_valid(name: str, model: str, variant: str) -> None:
+    test_paths_are_valid(name, model, variant)
+
+
+@pytest.mark.parametrize("variant", sorted(GRAPH))
+@pytest.mark.parametrize("name,model", GRAPH_CASES)
+def test_graph_planners_paths_are_valid(name: str, model: str, variant: str) -> None:
     test_paths_are_valid(name, model, variant)
 
 

@@ -21,6 +21,8 @@ PLANNER_RUNS = [("prm", {}), ("rrt", {"range": 3.0}), ("rrt-connect", {"range": 
                 ("prm-star", {"improve_iterations": 40})]
 # Planners for the cars only, and deterministic by design: they draw no random numbers.
 CAR_RUNS = [("hybrid-astar", {})]
+# Combinatorial planners for the holonomic robot and the differential drive, deterministic too.
+GRAPH_RUNS = [("trapezoid", {}), ("visibility_graph", {})]
 BUDGET = {"max_nodes": 120, "time_limit": 10.0}  # REST allows at most the 10 s request timeout
 
 
@@ -33,7 +35,7 @@ def small_scene(model: str) -> dict[str, Any]:
 
 
 def test_every_planner_is_covered():
-    assert {name for name, _ in PLANNER_RUNS + CAR_RUNS} == set(PLANNERS)
+    assert {name for name, _ in PLANNER_RUNS + CAR_RUNS + GRAPH_RUNS} == set(PLANNERS)
 
 
 @pytest.mark.parametrize("model", list(ROBOTS))
@@ -84,3 +86,22 @@ def test_car_planners_agree_and_ignore_the_seed(client, talk, helpers, model, pl
     assert helpers.strip_times(helpers.reference(small_scene("reeds_shepp" if model == "dubins"
                                                              else "dubins"),
                                                  planner, params, 7)) != lib
+
+
+@pytest.mark.parametrize("model", ["holonomic", "diff_drive"])
+@pytest.mark.parametrize(("planner", "extra"), GRAPH_RUNS, ids=[n for n, _ in GRAPH_RUNS])
+def test_graph_planners_agree_and_ignore_the_seed(client, talk, helpers, model, planner, extra):
+    scene, params = small_scene(model), {**BUDGET, **extra}
+    lib = helpers.strip_times(helpers.reference(scene, planner, params, 7))
+    assert lib[-1]["type"] == "finished" and lib[-1]["status"] == "solved", lib[-1]
+    r = client.post("/api/plan", json={"scenario": scene, "planner": planner, "params": params,
+                                       "seed": 7, "include_tree": True})
+    assert r.status_code == 200, r.text
+    assert helpers.strip_times(r.json()["tree"]) == lib
+    with client.websocket_connect("/ws/plan") as ws:
+        t = talk(ws)
+        t.send(type="plan", scenario=scene, planner=planner, params=params, seed=7)
+        assert helpers.strip_times(helpers.events_of(t.run_to_end())) == lib
+    assert helpers.strip_times(helpers.reference(scene, planner, params, 8)) == lib
+    other = helpers.reference(scene, planner, {**params, "search": "dijkstra"}, 7)
+    assert helpers.strip_times(other) != lib  # the search shows in the events

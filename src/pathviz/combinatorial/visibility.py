@@ -81,4 +81,6 @@ def visibility_graph(free: shapely.Geometry, start: tuple[float, float],
     where[cand] = np.arange(len(cand))
     for i, j in zip(where[a].tolist(), where[b].tolist(), strict=True):
         g.add_edge(i, j)
+    if tuple(start) == tuple(goal):
+        g.add_edge(0, 1)  # one point: the path only turns there
     return Visibility(g, corners)

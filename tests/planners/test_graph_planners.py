@@ -1,0 +1,92 @@
+"""The combinatorial planners (trapezoid, visibility_graph): valid paths, equal costs for A*
+and Dijkstra, the events in order, and a clear no_path saying why when none exists."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pytest
+from helpers import example_as
+from pathcheck import path_problems
+
+from pathviz.events import (
+    CellAdded,
+    EdgeAdded,
+    FrontierPushed,
+    NodeAdded,
+    NodeExpanded,
+    SolutionFound,
+    Status,
+)
+from pathviz.run import collect, plan
+from pathviz.scenario import ScenarioError, parse_scenario
+
+PLANNERS = ("trapezoid", "visibility_graph")
+SQUARE = [[0.3, -0.25], [0.3, 0.25], [-0.3, 0.25], [-0.3, -0.25]]
+
+
+def scene(obstacles: list, start: list, goal: list, model: str = "holonomic") -> Any:
+    return parse_scenario({"name": "t", "bounds": [0, 0, 10, 10], "obstacles": obstacles,
+                           "robot": {"model": model, "footprint": SQUARE},
+                           "start": start, "goal": goal})
+
+
+@pytest.mark.parametrize("planner", PLANNERS)
+@pytest.mark.parametrize(("name", "model"), [("maze_holonomic", "holonomic"),
+                                             ("maze_diff_drive", "diff_drive")])
+def test_astar_and_dijkstra_give_valid_paths_of_equal_cost(planner, name, model):
+    sc = example_as(name, model)
+    runs = {s: collect(plan(sc, planner, {"search": s}), keep=True) for s in ("astar", "dijkstra")}
+    for r in runs.values():
+        assert r.solved, r.finished.reason
+        assert path_problems(sc, r.solution.to_dict(), 0.1) == []  # type: ignore[union-attr]
+    a, d = (runs[s].solution for s in ("astar", "dijkstra"))
+    assert a is not None and d is not None and a.cost == pytest.approx(d.cost, rel=1e-9)
+    settled = {s: sum(isinstance(e, NodeExpanded) for e in r.events) for s, r in runs.items()}
+    assert settled["astar"] < settled["dijkstra"]  # the heuristic saves work, not cost
+
+
+@pytest.mark.parametrize("planner", PLANNERS)
+def test_events_come_as_structure_graph_then_search(planner):
+    r = collect(plan(example_as("open_holonomic", "holonomic"), planner, {"search": "dijkstra"}),
+                keep=True)
+    kinds = [type(e).__name__ for e in r.events]
+    order = {"CellAdded": 0, "NodeAdded": 1, "EdgeAdded": 2, "FrontierPushed": 3,
+             "NodeExpanded": 3, "SolutionFound": 4, "Finished": 5}
+    assert [order[k] for k in kinds] == sorted(order[k] for k in kinds)
+    assert any(isinstance(e, CellAdded) for e in r.events) == (planner == "trapezoid")
+    nodes = {e.id for e in r.events if isinstance(e, NodeAdded)}
+    assert all(e.a in nodes and e.b in nodes for e in r.events if isinstance(e, EdgeAdded))
+    pushed = [e for e in r.events if isinstance(e, FrontierPushed)]
+    assert pushed[0].g == 0.0 and pushed[0].parent is None
+    g = [e.weight for e in r.events if isinstance(e, NodeExpanded)]
+    assert g == sorted(g)  # Dijkstra settles by cost
+    assert isinstance(r.events[-2], SolutionFound)
+
+
+@pytest.mark.parametrize("planner", PLANNERS)
+def test_a_walled_off_goal_ends_with_no_path_and_why(planner):
+    wall = [[5.0, 0.0], [5.4, 0.0], [5.4, 10.0], [5.0, 10.0]]
+    sc = scene([wall], [2, 5, 0], [8, 5, 0])
+    r = collect(plan(sc, planner, {"flood_fill": False}))
+    assert r.finished.status is Status.NO_PATH and r.solution is None
+    why = {"trapezoid": "start and goal lie in cells not connected",
+           "visibility_graph": "not joined in the visibility graph"}[planner]
+    assert why in r.finished.reason and "circumscribed disc" in r.finished.reason
+
+
+@pytest.mark.parametrize("planner", PLANNERS)
+def test_a_start_whose_disc_is_not_free_is_named(planner):
+    # The footprint (0.3 m half-length) fits 0.35 m from the wall, its 0.39 m disc does not.
+    sc = scene([[[3.0, 0.0], [4.0, 0.0], [4.0, 7.0], [3.0, 7.0]]], [2.65, 5, 0], [8, 5, 0])
+    r = collect(plan(sc, planner))
+    assert r.finished.status is Status.NO_PATH
+    assert "the start is within 0.391 m" in r.finished.reason
+
+
+def test_cars_and_unknown_searches_are_refused_at_the_field():
+    with pytest.raises(ScenarioError, match="plans only for the robot models"):
+        plan(example_as("open_dubins", "dubins"), "trapezoid")
+    with pytest.raises(ScenarioError, match="must be one of astar, dijkstra") as e:
+        plan(example_as("open_holonomic", "holonomic"), "visibility_graph", {"search": "bfs"})
+    assert e.value.errors[0]["loc"] == ["params", "search"]
