@@ -44,12 +44,16 @@ class CellState(IntEnum):
 @dataclass(frozen=True, slots=True)
 class Quadtree:
     """The leaves of a quadtree: ``boxes`` (N, 4) xmin, ymin, xmax, ymax in metres, ``state``
-    (N,) :class:`CellState` values and ``level`` (N,) the depth of each leaf (0: the bounds)."""
+    (N,) :class:`CellState` values and ``level`` (N,) the depth of each leaf (0: the bounds);
+    ``split`` (M, 4) and ``split_level`` (M,) the mixed cells that were split."""
 
     boxes: NDArray[np.float64]
     state: NDArray[np.int8]
     level: NDArray[np.int64]
     depth: int
+    split: NDArray[np.float64]
+    split_level: NDArray[np.int64]
+    order: NDArray[np.int64]  # every cell, split ones (as -1 - index) and leaves, in pre-order
 
     @property
     def centres(self) -> NDArray[np.float64]:
@@ -59,12 +63,13 @@ class Quadtree:
         return int(np.count_nonzero(self.state == state))
 
     def locate(self, point: NDArray[np.float64]) -> int:
-        """The leaf holding ``point`` (the lowest index where it lies on a shared side), or -1."""
+        """The leaf holding ``point``, or -1; on a side shared by leaves, a free one if any."""
         b = self.boxes
         inside = ((b[:, 0] <= point[0]) & (point[0] <= b[:, 2])
                   & (b[:, 1] <= point[1]) & (point[1] <= b[:, 3]))
         hits = np.flatnonzero(inside)
-        return int(hits[0]) if len(hits) else -1
+        free = hits[self.state[hits] == CellState.FREE]
+        return int(free[0]) if len(free) else int(hits[0]) if len(hits) else -1
 
     def adjacent(self, among: NDArray[np.bool_] | None = None) -> NDArray[np.int64]:
         """Pairs (E, 2), i < j, of leaves (of those marked in ``among``) sharing a side of
@@ -124,7 +129,8 @@ def decompose(bounds: NDArray[np.float64] | list[float], obstacles: list[NDArray
         shapely.prepare(grown)
     units = 2 ** depth  # cell corners on the finest level's integer lattice: sides match exactly
     ij = np.zeros((1, 2), dtype=np.int64)
-    out_boxes, out_state, out_level = [], [], []
+    out_boxes, out_state, out_level, out_ij = [], [], [], []
+    in_boxes, in_level, in_ij = [], [], []
     for level in range(depth + 1):
         size = units >> level
         lo, hi = ij, ij + size
@@ -137,9 +143,29 @@ def decompose(bounds: NDArray[np.float64] | list[float], obstacles: list[NDArray
         out_boxes.append(boxes[leaf])
         out_state.append(state[leaf])
         out_level.append(np.full(int(leaf.sum()), level, dtype=np.int64))
+        out_ij.append(ij[leaf])
+        in_boxes.append(boxes[~leaf])
+        in_level.append(np.full(int((~leaf).sum()), level, dtype=np.int64))
+        in_ij.append(ij[~leaf])
         split = ij[~leaf]
         half = size // 2
         ij = (split[:, None, :] + np.array([[0, 0], [half, 0], [0, half], [half, half]])
               ).reshape(-1, 2)
-    return Quadtree(np.concatenate(out_boxes), np.concatenate(out_state),
-                    np.concatenate(out_level), depth)
+    levels, inner = np.concatenate(out_level), np.concatenate(in_level)
+    # Pre-order (a cell, then its four quarters, each with its own quarters first): cells in
+    # the Morton order of their lower-left lattice corners, a cell before the quarter it shares
+    # its corner with.
+    corners = np.concatenate([np.concatenate(in_ij), np.concatenate(out_ij)])
+    ids = np.concatenate([-1 - np.arange(len(inner)), np.arange(len(levels))])
+    order = ids[np.lexsort((np.concatenate([inner, levels]), _morton(corners, depth)))]
+    return Quadtree(np.concatenate(out_boxes), np.concatenate(out_state), levels, depth,
+                    np.concatenate(in_boxes), inner, order)
+
+
+def _morton(ij: NDArray[np.int64], bits: int) -> NDArray[np.int64]:
+    """Interleave the bits of the lattice corners: x in the even bits, y in the odd."""
+    code = np.zeros(len(ij), dtype=np.int64)
+    for k in range(bits + 1):
+        code |= ((ij[:, 0] >> k) & 1) << (2 * k)
+        code |= ((ij[:, 1] >> k) & 1) << (2 * k + 1)
+    return code
