@@ -6,8 +6,9 @@ The quadtree splits the bounds rectangle into four equal rectangles, again and a
 each cell against the configuration-space obstacles, the obstacles grown by the disc and the
 band of width ``radius`` inside the bounds' edges:
 
-- free: every point of the cell is farther than ``radius`` from every obstacle (shapely's exact
-  polygon distance) and at least ``radius`` inside the bounds;
+- free: every point of the cell is farther than ``radius`` from every obstacle (no obstacle
+  within ``radius`` of the cell: shapely's exact polygon distance, through an STRtree) and at
+  least ``radius`` inside the bounds;
 - full: the cell lies inside the obstacles grown by an inscribed polygon of the disc (shapely's
   buffer, whose vertices lie on the circle), or wholly in the edge band: no point is free;
 - mixed: neither; split again until ``depth``, where a mixed cell stays a leaf and is blocked.
@@ -89,19 +90,19 @@ class Quadtree:
 
 
 def _classify(boxes: NDArray[np.float64], bounds: NDArray[np.float64], radius: float,
-              union: shapely.Geometry | None, grown: shapely.Geometry | None) -> NDArray[np.int8]:
+              tree: shapely.STRtree | None, grown: shapely.Geometry | None) -> NDArray[np.int8]:
     inner = bounds + np.array([radius, radius, -radius, -radius])
     in_band = ((boxes[:, 0] >= inner[0]) & (boxes[:, 1] >= inner[1])
                & (boxes[:, 2] <= inner[2]) & (boxes[:, 3] <= inner[3]))
     out_band = ((boxes[:, 2] < inner[0]) | (boxes[:, 3] < inner[1])
                 | (boxes[:, 0] > inner[2]) | (boxes[:, 1] > inner[3]))
     geoms = shapely.box(*boxes.T)
-    if union is None or grown is None:
-        clear = np.ones(len(boxes), bool)
-        covered = np.zeros(len(boxes), bool)
-    else:
-        clear = shapely.distance(geoms, union) > radius
-        covered = shapely.contains(grown, geoms)
+    clear = np.ones(len(boxes), bool)
+    covered = np.zeros(len(boxes), bool)
+    if tree is not None and grown is not None:
+        near, _ = tree.query(geoms, predicate="dwithin", distance=radius)  # distance <= radius
+        clear[near] = False
+        covered[~clear] = shapely.contains(grown, geoms[~clear])
     state = np.full(len(boxes), CellState.MIXED, dtype=np.int8)
     state[clear & in_band] = CellState.FREE
     state[covered | out_band] = CellState.FULL
@@ -122,10 +123,9 @@ def decompose(bounds: NDArray[np.float64] | list[float], obstacles: list[NDArray
         raise ValueError(f"depth must be within 0..{MAX_DEPTH}")
     b = np.asarray(bounds, dtype=np.float64)
     polys = [shapely.Polygon(o) for o in obstacles]
-    union = shapely.union_all(polys) if polys else None
-    grown = shapely.buffer(union, radius, quad_segs=8) if union is not None else None
-    if union is not None:
-        shapely.prepare(union)
+    tree = shapely.STRtree(polys) if polys else None
+    grown = shapely.union_all(shapely.buffer(polys, radius, quad_segs=8)) if polys else None
+    if grown is not None:
         shapely.prepare(grown)
     units = 2 ** depth  # cell corners on the finest level's integer lattice: sides match exactly
     ij = np.zeros((1, 2), dtype=np.int64)
@@ -138,7 +138,7 @@ def decompose(bounds: NDArray[np.float64] | list[float], obstacles: list[NDArray
                                  b[1] + (b[3] - b[1]) * lo[:, 1] / units,
                                  b[0] + (b[2] - b[0]) * hi[:, 0] / units,
                                  b[1] + (b[3] - b[1]) * hi[:, 1] / units])
-        state = _classify(boxes, b, radius, union, grown)
+        state = _classify(boxes, b, radius, tree, grown)
         leaf = (state != CellState.MIXED) | (level == depth)
         out_boxes.append(boxes[leaf])
         out_state.append(state[leaf])

@@ -64,14 +64,21 @@ class Diagram:
 
 def free_space(bounds: NDArray[np.float64] | list[float],
                obstacles: list[NDArray[np.float64]]) -> shapely.Geometry:
-    """The bounds rectangle minus the obstacles (a Polygon or MultiPolygon)."""
+    """The bounds rectangle minus the obstacles (a Polygon or MultiPolygon).
+
+    Obstacles apart from each other and inside the bounds are simply its holes; others are
+    merged and cut out (GEOS's overlay, slower)."""
     box = shapely.box(*np.asarray(bounds, dtype=np.float64))
     if not obstacles:
         return box
-    rings = shapely.linearrings(np.concatenate(obstacles),
-                                indices=np.repeat(np.arange(len(obstacles)),
-                                                  [len(o) for o in obstacles]))
-    return shapely.difference(box, shapely.union_all(shapely.polygons(rings)))
+    polys = shapely.polygons(shapely.linearrings(
+        np.concatenate(obstacles),
+        indices=np.repeat(np.arange(len(obstacles)), [len(o) for o in obstacles])))
+    pairs = shapely.STRtree(polys).query(polys, predicate="intersects")
+    inside = shapely.contains_properly(box, polys).all()
+    if inside and (pairs[0] == pairs[1]).all() and shapely.is_valid(polys).all():
+        return shapely.Polygon(box.exterior, [p.exterior for p in polys])
+    return shapely.difference(box, shapely.union_all(polys))
 
 
 def sample_boundary(free: shapely.Geometry, spacing: float, limit: int = MAX_SAMPLES
