@@ -10,6 +10,12 @@ p50/p99 latency. Every loop is bounded: runs end by their time limit, the whole 
     python benchmarks/load_ws.py                 # 20 runs of 10 s
     python benchmarks/load_ws.py --runs 5 --seconds 5
     python benchmarks/load_ws.py --synthetic     # a stand-in planner that costs (almost) nothing
+    python benchmarks/load_ws.py --table 20,100  # in-process against worker processes, a table
+
+``--table`` measures each number of concurrent streams twice in the same run, on a server that
+plans in threads of its own process (``PATHVIZ_WORKERS=0``, the design before worker processes)
+and on one with a worker process per core (``--workers``, default: the cores), one after the
+other, and prints events/s delivered and the REST p50/p99 of each with the ratios.
 
 ``--synthetic`` measures the web layer alone: the server then also offers a planner that yields
 ready-made node events as fast as it is asked for them (each still turned into JSON, queued,
@@ -45,7 +51,10 @@ def start_server(runs: int, db: Path, extra_env: dict[str, str],
                  synthetic: bool) -> tuple[subprocess.Popen, str]:
     """``pathviz serve`` in a subprocess on 127.0.0.1 and a free port; returns it and its URL."""
     env = {**os.environ, "PATHVIZ_MAX_RUNS": str(runs + 4),
-           "PATHVIZ_MAX_RUNS_PER_CLIENT": str(runs + 4), **extra_env}
+           "PATHVIZ_MAX_RUNS_PER_CLIENT": str(runs + 4),
+           "PATHVIZ_MAX_SOCKETS_PER_CLIENT": str(runs + 4),
+           # the stand-in planner exists in the server process only, not in worker processes
+           **({"PATHVIZ_WORKERS": "0"} if synthetic else {}), **extra_env}
     if synthetic:
         cmd = [sys.executable, __file__, "--serve-synthetic", str(db)]
     else:
@@ -149,24 +158,11 @@ def pct(xs: list[float], p: float) -> float:
     return xs[min(len(xs) - 1, int(round(p / 100 * (len(xs) - 1))))]
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--runs", type=int, default=20)
-    ap.add_argument("--seconds", type=float, default=10.0, help="time limit of each run")
-    ap.add_argument("--max-nodes", type=int, default=50_000)
-    ap.add_argument("--probe-ms", type=float, default=20.0)
-    ap.add_argument("--env", action="append", default=[], metavar="NAME=VALUE",
-                    help="extra PATHVIZ_* settings for the server")
-    ap.add_argument("--synthetic", action="store_true", help="measure the web layer alone")
-    ap.add_argument("--serve-synthetic", metavar="DB", help=argparse.SUPPRESS)
-    args = ap.parse_args()
-    if args.serve_synthetic:
-        serve_synthetic(args.serve_synthetic)
-        return
+def measure(args: argparse.Namespace, runs: int, extra: dict[str, str]) -> dict:
+    """One server, ``runs`` streams at once: events delivered, wall time, REST latencies."""
     planner = "synthetic" if args.synthetic else "rrt"
-    extra = dict(e.split("=", 1) for e in args.env)
     with tempfile.TemporaryDirectory() as tmp:
-        server, base = start_server(args.runs, Path(tmp) / "bench.db", extra, args.synthetic)
+        server, base = start_server(runs, Path(tmp) / "bench.db", extra, args.synthetic)
         try:
             wait_ready(base)
             idle = mp.Queue()
@@ -181,7 +177,7 @@ def main() -> None:
             prober.start()
             t0 = time.perf_counter()
             url = base.replace("http://", "ws://") + "/ws/plan"
-            results = asyncio.run(stream_all(url, args.runs, planner, params,
+            results = asyncio.run(stream_all(url, runs, planner, params,
                                              time.monotonic() + args.seconds + 15))
             wall = time.perf_counter() - t0
             lat = lat_q.get(timeout=30)
@@ -189,10 +185,15 @@ def main() -> None:
         finally:
             server.terminate()
             server.wait(10)
-    total = sum(n for n, _, _ in results)
+    return {"runs": runs, "planner": planner, "results": results, "wall": wall,
+            "idle": idle_lat, "lat": lat, "total": sum(n for n, _, _ in results)}
+
+
+def report(args: argparse.Namespace, m: dict) -> None:
+    results, lat, idle_lat, wall, total = m["results"], m["lat"], m["idle"], m["wall"], m["total"]
     statuses = sorted({s for _, _, s in results})
     out = sys.stdout.write
-    out(f"runs: {args.runs} x {planner} (max_nodes {args.max_nodes}, "
+    out(f"runs: {m['runs']} x {m['planner']} (max_nodes {args.max_nodes}, "
         f"time_limit {args.seconds:g} s), statuses: {', '.join(statuses)}\n")
     out(f"events delivered: {total} in {wall:.2f} s = {total / wall:,.0f} events/s in total "
         f"(per run: min {min(n for n, _, _ in results)}, max {max(n for n, _, _ in results)})\n")
@@ -201,6 +202,56 @@ def main() -> None:
     out(f"GET /api/planners loaded:  p50 {statistics.median(lat) * 1000:.1f} ms, "
         f"p99 {pct(lat, 99) * 1000:.1f} ms, max {max(lat) * 1000:.1f} ms "
         f"({len(lat)} requests)\n")
+
+
+def table(args: argparse.Namespace, extra: dict[str, str]) -> None:
+    """Each number of streams on both designs, one after the other; then the table."""
+    workers = args.workers or len(os.sched_getaffinity(0))
+    designs = [("in-process threads", {"PATHVIZ_WORKERS": "0"}),
+               (f"{workers} worker processes", {"PATHVIZ_WORKERS": str(workers)})]
+    rows = []
+    for runs in (int(n) for n in args.table.split(",")):
+        base = None
+        for name, env in designs:
+            m = measure(args, runs, {**extra, **env})
+            report(args, m)
+            rate = m["total"] / m["wall"]
+            p50, p99 = statistics.median(m["lat"]) * 1000, pct(m["lat"], 99) * 1000
+            base = base or (rate, p99)
+            rows.append((runs, name, rate, p50, p99, rate / base[0], p99 / base[1]))
+    out = sys.stdout.write
+    out(f"\n{m['planner']}, time_limit {args.seconds:g} s per stream, "
+        f"{len(os.sched_getaffinity(0))} cores; REST = GET /api/planners every "
+        f"{args.probe_ms:g} ms during the streams\n")
+    out("| streams | design | events/s delivered | REST p50 ms | REST p99 ms "
+        "| events/s vs in-process | p99 vs in-process |\n|---|---|---|---|---|---|---|\n")
+    for runs, name, rate, p50, p99, r_rate, r_p99 in rows:
+        out(f"| {runs} | {name} | {rate:,.0f} | {p50:.1f} | {p99:.1f} | {r_rate:.2f}x "
+            f"| {r_p99:.2f}x |\n")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--runs", type=int, default=20)
+    ap.add_argument("--seconds", type=float, default=10.0, help="time limit of each run")
+    ap.add_argument("--max-nodes", type=int, default=50_000)
+    ap.add_argument("--probe-ms", type=float, default=20.0)
+    ap.add_argument("--env", action="append", default=[], metavar="NAME=VALUE",
+                    help="extra PATHVIZ_* settings for the server")
+    ap.add_argument("--synthetic", action="store_true", help="measure the web layer alone")
+    ap.add_argument("--table", metavar="N,N", help="streams at once to measure on both designs")
+    ap.add_argument("--workers", type=int, default=0, help="worker processes of --table "
+                    "(default: the cores)")
+    ap.add_argument("--serve-synthetic", metavar="DB", help=argparse.SUPPRESS)
+    args = ap.parse_args()
+    if args.serve_synthetic:
+        serve_synthetic(args.serve_synthetic)
+        return
+    extra = dict(e.split("=", 1) for e in args.env)
+    if args.table:
+        table(args, extra)
+    else:
+        report(args, measure(args, args.runs, extra))
 
 
 if __name__ == "__main__":

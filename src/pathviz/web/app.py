@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import errno
+import os
 import socket
 import sys
 from collections.abc import AsyncIterator
@@ -17,15 +18,18 @@ from starlette.types import ASGIApp
 
 from pathviz.run import warm_up
 from pathviz.web.assets import asset_dir
+from pathviz.web.compute import Compute, WorkerCompute
 from pathviz.web.errors import BodyLimit, ServeError, install_error_handlers
 from pathviz.web.gate import ComputeGate
 from pathviz.web.limits import RunLimiter
-from pathviz.web.routes import api, compare, docs, pages, scenarios, stream, teach
+from pathviz.web.metrics import Metrics
+from pathviz.web.routes import api, compare, docs, metrics, pages, scenarios, stream, teach
 from pathviz.web.routes import structures as structure_routes
 from pathviz.web.security import guard
 from pathviz.web.server import hosts_hint, server_config, with_bound_host
 from pathviz.web.settings import Settings
 from pathviz.web.store import ScenarioStore, is_postgres_url
+from pathviz.web.workers import WorkerPool
 
 __all__ = ["create_app", "app_from_env", "serve", "url_for_host", "ServeError"]
 
@@ -46,10 +50,22 @@ class _App(FastAPI):
 
 
 @asynccontextmanager
-async def _lifespan(_: FastAPI) -> AsyncIterator[None]:
-    """Start-up: the planners' compiled kernels are made ready before the first request."""
+async def _lifespan(app: FastAPI) -> AsyncIterator[None]:
+    """Start-up: the planners' compiled kernels are made ready before the first request, and the
+    worker processes (setting ``workers``) have started; at shut-down they stop."""
     await run_in_threadpool(warm_up)
-    yield
+    workers = app.state.settings.workers
+    if not workers:
+        yield
+        return
+    pool = WorkerPool(workers, app.state.settings.compute_slots)
+    await pool.start()
+    app.state.compute = WorkerCompute(app.state.gate, pool)
+    try:
+        yield
+    finally:
+        app.state.compute = Compute(app.state.gate)
+        await pool.close()
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:
@@ -64,6 +80,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.store = ScenarioStore(settings.store_target())
     app.state.limiter = RunLimiter(settings.max_runs, settings.max_runs_per_client)
     app.state.gate = ComputeGate(settings.compute_slots)
+    app.state.compute = Compute(app.state.gate)  # worker processes from start-up (_lifespan)
+    app.state.metrics = Metrics().bind(app.state)
     app.state.templates_dir = templates_dir
     templates = Jinja2Templates(directory=templates_dir)
     templates.env.globals["has_static"] = lambda path: (static_dir / path).is_file()
@@ -74,7 +92,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.mount("/static", StaticFiles(directory=static_dir, check_dir=False), name="static")
     docs.mount_assets(app)
     app.include_router(structure_routes.router)
-    for module in (api, compare, scenarios, stream, teach, docs, pages):
+    for module in (api, compare, scenarios, stream, teach, docs, metrics, pages):
         app.include_router(module.router)
     return app
 
@@ -82,6 +100,18 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 def app_from_env() -> FastAPI:
     """Factory for ``uvicorn --factory pathviz.web.app:app_from_env`` (settings from PATHVIZ_*)."""
     return create_app(Settings())
+
+
+def default_workers(settings: Settings, workers: int | None) -> int:
+    """The worker processes ``pathviz serve`` starts: ``workers`` if given (0: none, plan in
+    threads), else ``PATHVIZ_WORKERS`` if set, else one per core this process may use."""
+    if workers is not None:
+        if not 0 <= workers <= 256:
+            raise ServeError(f"--workers must be 0 to 256, not {workers}")
+        return workers
+    if "workers" in settings.model_fields_set:
+        return settings.workers
+    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
 
 
 def url_for_host(host: str, port: int) -> str:
@@ -117,7 +147,8 @@ def _bind(host: str, port: int) -> socket.socket:
     return sock
 
 
-def serve(host: str = "127.0.0.1", port: int = 8000, db: str | None = None) -> None:
+def serve(host: str = "127.0.0.1", port: int = 8000, db: str | None = None,
+          workers: int | None = None) -> None:
     """Run the server until interrupted; writes the URL to open on stdout first.
 
     ``port`` 0 picks a free port; ``db`` is the SQLite file for saved scenarios (default in the
@@ -132,6 +163,7 @@ def serve(host: str = "127.0.0.1", port: int = 8000, db: str | None = None) -> N
     else:
         settings = Settings(db_path=Path(db), database_url=None) if db else Settings()
     settings = with_bound_host(settings, host)
+    settings = settings.model_copy(update={"workers": default_workers(settings, workers)})
     app = create_app(settings)
     sock = _bind(host, port)
     warm_up()  # compile (or load) the planners' kernels before saying the server is ready

@@ -90,7 +90,8 @@ async def _on_scenario(request: Request, exc: ScenarioError) -> JSONResponse:
 
 
 async def _on_busy(request: Request, exc: TooManyRuns) -> JSONResponse:
-    return _detail(request, 429, [{"loc": [], "msg": str(exc)}], {"Retry-After": "1"})
+    return _detail(request, 429, [{"loc": [], "msg": str(exc)}],
+                   {"Retry-After": str(exc.retry_after_s)})
 
 
 async def _on_overdue(request: Request, exc: Overdue) -> JSONResponse:

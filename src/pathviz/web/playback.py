@@ -19,10 +19,13 @@ import time
 from collections import deque
 from collections.abc import Awaitable, Callable
 from enum import StrEnum
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from pathviz.web.runner import Chunk, EventPump, Failed, Item, Started, encode
 from pathviz.web.settings import Settings
+
+if TYPE_CHECKING:
+    from pathviz.web.compute import ProcessPump
 
 __all__ = ["StreamRun", "RunState"]
 
@@ -38,14 +41,17 @@ class RunState(StrEnum):
 class StreamRun:
     """Run number ``k`` of a connection; ``start()`` it and drive it with the control methods."""
 
-    def __init__(self, k: int, pump: EventPump, planner: str, seed: int, lock: asyncio.Lock,
-                 send_text: SendText, settings: Settings, on_error: Callable[..., Awaitable[None]],
+    def __init__(self, k: int, pump: EventPump | ProcessPump, planner: str, seed: int,
+                 lock: asyncio.Lock, send_text: SendText, settings: Settings,
+                 on_error: Callable[..., Awaitable[None]],
                  speed: float | None = None, paused: bool = False,
                  started: dict[str, Any] | None = None,
-                 on_done: Callable[[StreamRun], Awaitable[None]] | None = None) -> None:
+                 on_done: Callable[[StreamRun], Awaitable[None]] | None = None,
+                 on_sent: Callable[[int], object] | None = None) -> None:
         self.k, self.pump, self.planner, self.seed = k, pump, planner, seed
         self.started = started or {}  # more fields of the ``started`` message
         self.on_done = on_done  # after the run's last message, unless it failed
+        self.on_sent = on_sent  # (events) after each frame: the metrics count them
         self.lock, self.send_text, self.on_error = lock, send_text, on_error
         self.interval = settings.frame_interval_s
         self.max_frame = settings.max_events_per_frame
@@ -142,6 +148,8 @@ class StreamRun:
             await self.send_text(head + ",".join(texts) + "]}")
         self.seq += 1
         self.delivered += n
+        if self.on_sent is not None:
+            self.on_sent(n)
         self.next_frame = time.perf_counter() + self.interval
         return n
 

@@ -29,7 +29,7 @@ from pathviz.web.gate import ComputeGate
 from pathviz.web.limits import Slot
 
 __all__ = ["EventPump", "Started", "Chunk", "Failed", "Item", "run_in_thread", "run_bounded",
-           "encode", "Overdue"]
+           "bounded", "encode", "Overdue"]
 
 T = TypeVar("T")
 _POLL_S = 0.1
@@ -81,6 +81,7 @@ class EventPump:
     depth: int = 4
     name: str = "pathviz-run"
     gate: ComputeGate | None = None
+    client: str | None = None  # whose run: its key in the gate's fair line
     term: Termination = field(default_factory=Termination)
     events: Iterator[Event] | None = None  # a prepared stream (a PRM query) instead of a plan
     setup: Setup | None = field(init=False, default=None)  # the plan's, once it is built
@@ -138,7 +139,8 @@ class EventPump:
                 return False
 
     def _setup(self) -> tuple[dict[str, Any], Any]:
-        if self.gate is not None and not self.gate.acquire(self._abandoned.is_set):
+        gate = self.gate
+        if gate is not None and not gate.acquire(self._abandoned.is_set, key=self.client):
             raise _Gone
         try:
             values = resolve(get_planner(self.planner).params, self.params)
@@ -174,7 +176,8 @@ class EventPump:
         it = iter(events)
         solution: dict[str, Any] | None = None
         while not self._abandoned.is_set():
-            if self.gate is not None and not self.gate.acquire(self._abandoned.is_set):
+            gate = self.gate
+            if gate is not None and not gate.acquire(self._abandoned.is_set, key=self.client):
                 return True
             try:
                 buf, end, sol = self._slice(it)
@@ -252,11 +255,18 @@ async def run_bounded(fn: Callable[[Termination], T], term: Termination, timeout
             if slot is not None:
                 slot.release()
 
-    fut = asyncio.ensure_future(run_in_thread(work, "pathviz-plan"))
+    return await bounded(asyncio.ensure_future(run_in_thread(work, "pathviz-plan")), term.stop,
+                         timeout_s, grace_s)
+
+
+async def bounded(fut: asyncio.Future[T], stop: Callable[[str], None], timeout_s: float,
+                  grace_s: float) -> T:
+    """``fut``'s result; past ``timeout_s`` ``stop(reason)`` is called and the run has
+    ``grace_s`` more to report, else :class:`Overdue`."""
     try:
         return await asyncio.wait_for(asyncio.shield(fut), timeout_s)
     except TimeoutError:
-        term.stop(f"stopped: the request took longer than the server's {timeout_s:g} s")
+        stop(f"stopped: the request took longer than the server's {timeout_s:g} s")
     try:
         return await asyncio.wait_for(fut, grace_s)
     except TimeoutError:

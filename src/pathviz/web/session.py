@@ -17,6 +17,7 @@ from pathviz.problem import Termination
 from pathviz.query import query
 from pathviz.run import get_planner
 from pathviz.scenario import ScenarioError
+from pathviz.web.compute import Compute, ProcessPump
 from pathviz.web.errors import INTERNAL
 from pathviz.web.gate import ComputeGate
 from pathviz.web.i18n import classify, joined, lang_of, localize, translate
@@ -30,6 +31,7 @@ from pathviz.web.messages import (
     StepMessage,
     parse_message,
 )
+from pathviz.web.metrics import Metrics
 from pathviz.web.planning import InputError, prepare
 from pathviz.web.playback import StreamRun
 from pathviz.web.roadmaps import Kept, NoRoadmap, RoadmapKeeper, RoadmapStore
@@ -49,6 +51,8 @@ class StreamSession:
                  gate: ComputeGate | None = None) -> None:
         self.ws, self.settings, self.limiter, self.client = ws, settings, limiter, client
         self.gate = gate
+        self.compute: Compute = ws.app.state.compute  # threads here, or worker processes
+        self.metrics: Metrics | None = getattr(ws.app.state, "metrics", None)
         self.lock = asyncio.Lock()
         self.run: StreamRun | None = None
         self.runs = 0
@@ -89,12 +93,14 @@ class StreamSession:
             await self.ws.send_text(encode(obj))
 
     async def error(self, message: str, code: int, loc: list[Any] | None = None,
-                    run: int | None = None, errors: list[dict[str, Any]] | None = None) -> None:
+                    run: int | None = None, errors: list[dict[str, Any]] | None = None,
+                    **extra: Any) -> None:
         lang = lang_of(self.ws)  # ?lang=cs on the socket's URL: reasons in Czech
         items = localize(errors or [], lang)
         text = joined(items) if items else translate(message, lang)
         await self.send({"type": "error", "message": text, "loc": loc or [], "code": code,
-                         "run": run, "errors": items, "message_type": classify(message)[0]})
+                         "run": run, "errors": items, "message_type": classify(message)[0],
+                         **extra})
 
     async def report(self, exc: BaseException, run: int | None = None) -> None:
         """Turn an exception from checking or running a plan into an ``error`` message; the
@@ -148,26 +154,28 @@ class StreamSession:
             await self.report(exc)
             return
         except TooManyRuns as exc:
-            await self.error(str(exc), 429)
+            await self.error(str(exc), 429, retry_after_s=exc.retry_after_s)
             return
-        self._start(msg, EventPump(job.scenario, job.planner, job.params, job.seed, slot,
-                                   **self._pumping()),
-                    on_done=self._keep if issubclass(get_planner(job.planner), PRM) else None)
+        keep = issubclass(get_planner(job.planner), PRM)  # its roadmap stays in this process
+        make = EventPump if keep else self.compute.pump
+        self._start(msg, make(job.scenario, job.planner, job.params, job.seed, slot,
+                              **self._pumping()), on_done=self._keep if keep else None)
 
     def _pumping(self) -> dict[str, Any]:
         """The streaming settings of the next run's :class:`EventPump`."""
         s = self.settings
         return {"chunk_events": s.chunk_events, "chunk_seconds": s.compute_slice_s,
-                "depth": s.queue_chunks, "gate": self.gate,
+                "depth": s.queue_chunks, "gate": self.gate, "client": self.client,
                 "name": f"pathviz-run-{id(self):x}-{self.runs + 1}"}
 
-    def _start(self, msg: PlanMessage | QueryMessage, pump: EventPump,
+    def _start(self, msg: PlanMessage | QueryMessage, pump: EventPump | ProcessPump,
                started: dict[str, Any] | None = None,
                on_done: Callable[[StreamRun], Awaitable[None]] | None = None) -> None:
         self.runs += 1
         self.run = StreamRun(self.runs, pump, pump.planner, pump.seed, self.lock,
                              self.ws.send_text, self.settings, self.report, speed=msg.speed,
-                             paused=msg.paused, started=started, on_done=on_done)
+                             paused=msg.paused, started=started, on_done=on_done,
+                             on_sent=self.metrics.events.inc if self.metrics else None)
         self.run.start()
 
     async def _keep(self, run: StreamRun) -> None:
@@ -200,7 +208,7 @@ class StreamSession:
             await self.report(InputError.from_scenario(exc, ()))
             return
         except TooManyRuns as exc:
-            await self.error(str(exc), 429)
+            await self.error(str(exc), 429, retry_after_s=exc.retry_after_s)
             return
         pump = EventPump(kept.setup.scenario, kept.prm.name, kept.prm.p, kept.seed, slot, term=term,
                          events=events, **self._pumping())

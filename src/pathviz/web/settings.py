@@ -63,6 +63,8 @@ class Settings(BaseSettings):
     ws_compression: bool = Field(default=False, description="Offer permessage-deflate (CPU cost)")
     compute_slots: int = Field(default=1, gt=0, description="Planner threads computing at once")
     compute_slice_s: float = Field(default=0.008, gt=0, description="Planning slice per turn, s")
+    workers: int = Field(default=0, ge=0, le=256, description="Planner worker processes "
+                         "(0: plan in threads of the server process; `pathviz serve`: the cores)")
 
     # security (see web/security.py and web/server.py)
     allowed_hosts: Annotated[tuple[str, ...], NoDecode] = Field(

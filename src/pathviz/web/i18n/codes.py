@@ -115,6 +115,8 @@ ERRORS: dict[str, str] = {
     "runs.server": "too many runs on this server (at most {n} at once)",
     "runs.client": "too many runs from this client (at most {n} at once)",
     "run.overdue": "the run did not finish within {seconds} s: the server is busy, try again",
+    "run.worker_lost": "the worker process planning this run stopped unexpectedly (exit code "
+                       "{code}); try again",
     "guard.no_host": "the Host header is missing",
     "guard.host": "host {host} is not allowed here: add it to PATHVIZ_ALLOWED_HOSTS",
     "guard.origin": "origin {origin} may not open WebSockets here: add it to "

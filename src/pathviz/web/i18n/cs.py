@@ -97,6 +97,8 @@ ERRORS: dict[str, str] = {
     "runs.server": "na serveru běží příliš mnoho plánování (nejvýše {n} najednou)",
     "runs.client": "z tohoto počítače běží příliš mnoho plánování (nejvýše {n} najednou)",
     "run.overdue": "běh neskončil do {seconds} s: server je vytížený, zkuste to znovu",
+    "run.worker_lost": "pracovní proces, který tento běh plánoval, nečekaně skončil (návratový "
+                       "kód {code}); zkuste to znovu",
     "guard.no_host": "chybí hlavička Host",
     "guard.host": "jméno serveru {host} tu není povolené: přidejte ho do PATHVIZ_ALLOWED_HOSTS",
     "guard.origin": "stránky z {origin} tu nesmějí otevírat WebSockety: přidejte je do "

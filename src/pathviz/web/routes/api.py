@@ -8,15 +8,13 @@ from fastapi import APIRouter, Body, HTTPException
 from fastapi.responses import JSONResponse
 from starlette.concurrency import run_in_threadpool
 
-from pathviz.problem import Termination
 from pathviz.web.caps import LimitsInfo, limits_info
 from pathviz.web.catalog import example_infos, example_json, model_infos, planner_infos
-from pathviz.web.deps import ClientDep, GateDep, LimiterDep, SettingsDep
+from pathviz.web.deps import ClientDep, ComputeDep, LimiterDep, SettingsDep
 from pathviz.web.errors import BUSY_RESPONSES, ERROR_RESPONSES, NOT_FOUND
 from pathviz.web.i18n import LangDep, localize, texts, translate
 from pathviz.web.jsonbody import JSONBodyRoute
 from pathviz.web.planning import plan_once, prepare, validate
-from pathviz.web.runner import run_bounded
 from pathviz.web.schemas import (
     SCENARIO_DOC,
     SCENARIO_EXAMPLE,
@@ -69,13 +67,13 @@ async def get_example(name: str) -> dict[str, Any]:
 
 @router.post("/plan", response_model=PlanResponse, responses=BUSY_RESPONSES)
 async def post_plan(body: PlanRequest, settings: SettingsDep, limiter: LimiterDep,
-                    gate: GateDep, client: ClientDep) -> JSONResponse:
-    """Plan to the end in a worker thread; budgets above the server's caps are refused (422)."""
+                    compute: ComputeDep, client: ClientDep) -> JSONResponse:
+    """Plan to the end in a worker; budgets above the server's caps are refused (422)."""
     job = await run_in_threadpool(prepare, body, settings, settings.request_timeout_s)
     slot = limiter.acquire(client)
-    out = await run_bounded(lambda term: plan_once(job, term, body.include_tree, gate),
-                            Termination(),
-                            settings.request_timeout_s + 1.0, settings.cancel_grace_s + 1.0, slot)
+    out = await compute.call(plan_once, job, include_tree=body.include_tree, slot=slot,
+                             timeout_s=settings.request_timeout_s + 1.0,
+                             grace_s=settings.cancel_grace_s + 1.0)
     return JSONResponse(out)
 
 

@@ -6,7 +6,6 @@ from fastapi import APIRouter, Request
 from fastapi.responses import HTMLResponse, JSONResponse, Response
 from starlette.concurrency import run_in_threadpool
 
-from pathviz.problem import Termination
 from pathviz.web.comparing import (
     MAX_PLANNERS,
     MAX_SEEDS,
@@ -16,11 +15,10 @@ from pathviz.web.comparing import (
     prepare_compare,
     run_compare,
 )
-from pathviz.web.deps import ClientDep, GateDep, LimiterDep, SettingsDep, TemplatesDep
+from pathviz.web.deps import ClientDep, ComputeDep, LimiterDep, SettingsDep, TemplatesDep
 from pathviz.web.errors import BUSY_RESPONSES
 from pathviz.web.jsonbody import JSONBodyRoute
 from pathviz.web.lessons import LANG_NAMES, LANGS, UI, index_url
-from pathviz.web.runner import run_bounded
 
 __all__ = ["router", "page_url"]
 
@@ -30,7 +28,7 @@ pages = APIRouter(include_in_schema=False)
 
 @api.post("/compare", response_model=CompareResponse, responses=BUSY_RESPONSES)
 async def post_compare(body: CompareRequest, settings: SettingsDep, limiter: LimiterDep,
-                       gate: GateDep, client: ClientDep) -> JSONResponse:
+                       compute: ComputeDep, client: ClientDep) -> JSONResponse:
     """Run every planner with every seed on the scenario, one run after another, and return
     each run's figures with a five-number summary per planner.
 
@@ -41,9 +39,9 @@ async def post_compare(body: CompareRequest, settings: SettingsDep, limiter: Lim
     """
     job = await run_in_threadpool(prepare_compare, body, settings)
     slot = limiter.acquire(client)
-    out = await run_bounded(lambda term: run_compare(job, term, gate, settings.compute_slice_s),
-                            Termination(), compare_seconds(settings),
-                            settings.cancel_grace_s + 1.0, slot)
+    out = await compute.call(run_compare, job, slice_s=settings.compute_slice_s, slot=slot,
+                             timeout_s=compare_seconds(settings),
+                             grace_s=settings.cancel_grace_s + 1.0)
     return JSONResponse(out)
 
 
