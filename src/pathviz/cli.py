@@ -67,27 +67,45 @@ def _cusps(paths) -> int:  # type: ignore[no-untyped-def]
     return sum(1 for a, b in zip(dirs, dirs[1:], strict=False) if a != b)
 
 
-def _compare(args: argparse.Namespace) -> int:
-    from pathviz.compare import Entry, compare, describe, summarize, to_csv
+def _entries(names: list[str], assignments: list[str] | None):  # type: ignore[no-untyped-def]
+    """The planners with the ``--set`` values each of them has (a value no planner has: error)."""
+    from pathviz.compare import Entry
 
-    scenario = _load(args.scenario)
-    classes = [get_planner(n) for n in args.planner or ["rrt-connect", "rrt"]]
+    classes = [get_planner(n) for n in names]
     if len({c.name for c in classes}) < len(classes):
         raise ScenarioError.at(["planner"], "each planner may be listed once")
-    if not 1 <= args.seeds <= 10_000 or args.first_seed < 0:
-        raise ScenarioError.at(["seeds"], "--seeds from 1 to 10000, --first-seed 0 or more")
-    sets = [(a.partition("=")[0], a) for a in args.set or []]
+    sets = [(a.partition("=")[0], a) for a in assignments or []]
     for name, _ in sets:
         if not any(name in {p.name for p in c.params} for c in classes):
             raise ScenarioError.at(["params", name], "no chosen planner has this parameter")
-    entries = [Entry(c.name, dict(parse_assignment(a, c.params) for name, a in sets
-                                  if name in {p.name for p in c.params})) for c in classes]
+    return [Entry(c.name, dict(parse_assignment(a, c.params) for name, a in sets
+                               if name in {p.name for p in c.params})) for c in classes]
+
+
+def _compare(args: argparse.Namespace) -> int:
+    from pathviz.compare import compare, describe, summarize, to_csv
+
+    scenario = _load(args.scenario)
+    entries = _entries(args.planner or ["rrt-connect", "rrt"], args.set)
+    if not 1 <= args.seeds <= 10_000 or args.first_seed < 0:
+        raise ScenarioError.at(["seeds"], "--seeds from 1 to 10000, --first-seed 0 or more")
     runs = list(compare(scenario, entries, range(args.first_seed, args.first_seed + args.seeds)))
     if args.csv:
         Path(args.csv).write_text(to_csv(runs), encoding="utf-8", newline="")
     for row in summarize(runs):
         _out(describe(row))
     return 0
+
+
+def _bench(args: argparse.Namespace) -> int:
+    from pathviz.bench.cli import run_bench
+
+    scenarios = [(sc.name, sc.model_dump(mode="json", exclude_none=True))
+                 for sc in (_load(a) for a in args.scenarios)]
+    if len({name for name, _ in scenarios}) < len(scenarios):
+        raise ScenarioError.at(["scenarios"], "two scenarios have the same name")
+    entries = _entries([n for n in args.planners.split(",") if n.strip()], args.set)
+    return run_bench(args, scenarios, entries, _out)
 
 
 def _planners(args: argparse.Namespace) -> int:
@@ -151,6 +169,11 @@ def build_parser() -> argparse.ArgumentParser:
                    help="set a parameter of every chosen planner that has it")
     p.add_argument("--csv", metavar="FILE", help="write one row per run")
     p.set_defaults(func=_compare)
+    from pathviz.bench.cli import add_parser as add_bench
+
+    add_bench(sub)
+    sub.choices["bench"].set_defaults(func=_bench)
+
     p = sub.add_parser("planners", help="list the planners and their parameters")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=_planners)
