@@ -50,7 +50,12 @@ function describeEn(ev, ctx) {
       const head = ctx.iteration ? `sample ${ctx.iteration} rejected: ` : "motion rejected: ";
       return `${head}the motion from ${tree(ev.tree)} node ${ev.a}${to} ${what} at ${at(ev.where)}`;
     }
+    case "cell":
+      return `cell ${ev.id} (${ev.state})`;
+    case "frontier":
+      return `vertex ${ev.id} on the frontier: g ${fmt(ev.g)}, f ${fmt(ev.f)}`;
     case "expand":
+      if (ev.tree === 2) return `vertex ${ev.id} settled: shortest cost ${fmt(ev.weight)}`;
       // EST, KPIECE and Hybrid A* (the node popped from the open set; weight g / f)
       return `expanding node ${ev.id} of the ${tree(ev.tree)} (weight ${fmt(ev.weight, 3)})`;
     case "connected":
@@ -94,7 +99,12 @@ function describeCs(ev, ctx) {
       const head = ctx.iteration ? `vzorek ${ctx.iteration} zamítnut: ` : "pohyb zamítnut: ";
       return `${head}pohyb z uzlu ${ev.a} ${treeCs(ev.tree)}${to} ${obstacleCs(ev.obstacle)} v ${atCs(ev.where)}`;
     }
+    case "cell":
+      return `buňka ${ev.id} (${{ free: "volná", full: "plná", mixed: "smíšená" }[ev.state] ?? ev.state})`;
+    case "frontier":
+      return `vrchol ${ev.id} na okraji: g ${decimal(ev.g)}, f ${decimal(ev.f)}`;
     case "expand":
+      if (ev.tree === 2) return `vrchol ${ev.id} uzavřen: nejkratší cena ${decimal(ev.weight)}`;
       return `rozšiřuje se uzel ${ev.id} ${treeCs(ev.tree)} (váha ${decimal(ev.weight, 3)})`;
     case "connected":
       return `stromy propojeny: uzel ${ev.a} startovního stromu dosáhl uzlu ${ev.b} cílového stromu`;
@@ -105,6 +115,7 @@ function describeCs(ev, ctx) {
       // flood fill proved that no path exists (pathviz.reachability).
       const closed = /^no path exists: the (start|goal)'s region/.exec(ev.reason ?? "");
       if (closed) return `cesta neexistuje: oblast ${closed[1] === "goal" ? "cíle je od startu" : "startu je od cíle"} uzavřená, neprojede ani kruh vepsaný do obrysu robota`;
+      if (ev.status === "no_path" && /circumscribed disc/.test(ev.reason ?? "")) return "cesta nenalezena: graf je pro kruh opsaný robotu úplný, takže pro tento kruh cesta neexistuje";
       if (ev.status === "no_path") return "cesta nenalezena: pravděpodobnostní plánovač tím nedokázal, že žádná neexistuje (delší běh nebo jiný seed ji může najít)";
       return { solved: "vyřešeno: cesta nalezena", no_path: "cesta nenalezena", stopped: "zastaveno" }[ev.status] ?? ev.status;
     }

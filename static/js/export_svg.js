@@ -53,7 +53,7 @@ function trees(run, u) {
   const nodes = [0, 1, 2].map(() => new PathData());
   for (const it of run.items) {
     if (it.kind === "edge") tracePath(it.path, fwd[it.tree], rev[it.tree]);
-    else if (nodes[it.tree]) { nodes[it.tree].moveTo(it.pose[0], it.pose[1]); nodes[it.tree].parts.push("h0"); }
+    else if (it.kind === "node" && nodes[it.tree]) { nodes[it.tree].moveTo(it.pose[0], it.pose[1]); nodes[it.tree].parts.push("h0"); }
   }
   const dash = ` stroke-dasharray="${num(4 * u)} ${num(3 * u)}"`;
   return [0, 1, 2].map((k) => `<g class="tree${k}">${stroked(fwd[k], COLORS.tree[k], 1.25 * u)}`

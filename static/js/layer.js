@@ -9,6 +9,7 @@
 // shown, and a rebuild is started again only once it is complete and more edges were replaced.
 
 import { cameraKey, relativeTransform, visibleWorld, worldMatrix } from "./camera.js";
+import { fillCells, traceCell } from "./cells.js";
 import { tracePath } from "./localpath.js";
 import { COLORS, STYLE } from "./palette.js";
 
@@ -154,12 +155,13 @@ function drawItems(ctx, camera, view, items, from, to) {
   const px = STYLE.scale / camera.scale;
   const fwd = [null, null, null], rev = [null, null, null], nodes = [null, null, null];
   const cusps = [];
+  const cells = {};
   const [vx0, vy0, vx1, vy1] = view;
   let any = false;
   for (let i = from; i < to; i++) {
     const it = items[i];
     const t = it.tree;
-    if (it.kind === "edge") {
+    if (it.kind === "edge" || it.kind === "cell") {
       const b = it.box;
       if (b[2] < vx0 || b[0] > vx1 || b[3] < vy0 || b[1] > vy1) continue;
     } else {
@@ -167,7 +169,9 @@ function drawItems(ctx, camera, view, items, from, to) {
       if (x < vx0 || x > vx1 || y < vy0 || y > vy1) continue;
     }
     any = true;
-    if (it.kind === "edge") {
+    if (it.kind === "cell") {
+      traceCell(cells, it); // a decomposition's cell, under the graph (cells.js)
+    } else if (it.kind === "edge") {
       fwd[t] ??= new Path2D();
       rev[t] ??= new Path2D();
       tracePath(it.path, fwd[t], rev[t], cusps);
@@ -177,6 +181,7 @@ function drawItems(ctx, camera, view, items, from, to) {
       nodes[t].rect(it.pose[0] - r, it.pose[1] - r, 2 * r, 2 * r);
     }
   }
+  fillCells(ctx, cells, px);
   ctx.lineWidth = EDGE_PX * px;
   ctx.lineJoin = "round";
   for (let t = 0; t < 3; t++) {

@@ -277,6 +277,11 @@ async function boot() {
     get stats() { return app.state.run ? app.state.run.stats() : null; },
     get result() { return app.state.run?.result ? JSON.parse(JSON.stringify({ ...app.state.run.result, solution: undefined })) : null; },
     get solved() { return Boolean(app.state.run?.solution); },
+    /** A combinatorial planner's drawing so far: cells, frontier and closed-set sizes (cells.js). */
+    get search() {
+      const s = app.state.run?.search;
+      return s ? { cells: s.cells, frontier: s.frontier.size, closed: s.closed.size } : null;
+    },
     get pathLength() { return app.state.run?.solution?.length ?? null; },
     get statusText() { return document.getElementById("status").textContent; },
     get message() { return app.state.message ? { ...app.state.message } : null; },

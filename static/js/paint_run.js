@@ -7,6 +7,7 @@ import { toScreen, toWorld, worldToScreen } from "./camera.js";
 import { placePoints, robotOutlines } from "./geometry.js";
 import { samplePath, tracePath } from "./localpath.js";
 import { COLORS, font, STYLE } from "./palette.js";
+import { paintSearch } from "./cells.js";
 import { paintRejected } from "./rejected.js";
 import { paintRewires, rewiring } from "./rewired.js";
 import { paintTrailerRun } from "./trailer_draw.js";
@@ -22,6 +23,7 @@ export function paintRun(ctx, cam, state) {
   paintSamples(ctx, cam, run);
   paintFlashes(ctx, cam, run, state.scenario.robot, now);
   paintRewires(ctx, cam, run, now);
+  paintSearch(ctx, cam, run); // a graph search's frontier and closed set
   if (run.expand) {
     const p = run.pose(run.expand.tree, run.expand.id);
     if (p) ring(ctx, cam, p, 10 + 8 * Math.min(1, run.expand.weight ?? 0), COLORS.tree[run.expand.tree] ?? "#000");

@@ -28,6 +28,16 @@ export function withCaps(planners, caps = {}) {
   }));
 }
 
+const CHOICE_EN = { astar: "A*", dijkstra: "Dijkstra" };
+
+/** A parameter that takes one of a few words (`choices`, e.g. a graph search): a select. */
+function choiceField(p, value, onChange) {
+  const label = p.label ?? p.name.replace(/_/g, " ").replace(/^\w/, (c) => c.toUpperCase());
+  const f = selectField(p.name, label, p.choices.map((c) => ({ value: c, label: t(`choice.${c}`, CHOICE_EN[c] ?? c) })), value, onChange);
+  if (p.description) f.input.title = p.description;
+  return f;
+}
+
 /**
  * Defaults of `planner` overridden by the values in `params` that it declares and accepts: a value
  * outside its range (another planner's parameter of the same name, e.g. a cell size) is not kept.
@@ -98,7 +108,8 @@ export class PlannerForm {
     const grid = document.createElement("div");
     grid.className = "params";
     for (const p of planner.params) {
-      const f = numberField(p, settings.params[p.name], (v) => this.h.param(p.name, v), () => this.h.checked?.());
+      const f = p.choices ? choiceField(p, settings.params[p.name] ?? p.default, (v) => this.h.param(p.name, v))
+        : numberField(p, settings.params[p.name], (v) => this.h.param(p.name, v), () => this.h.checked?.());
       this.fields[p.name] = f;
       grid.appendChild(f.el);
     }

@@ -2,6 +2,7 @@
 // applying the first `cursor` of them. Seeking back rebuilds that state from the start, so a run
 // can be replayed to any index, forwards and back, without asking the server again.
 
+import { cellItem, SearchState } from "./cells.js";
 import { describe } from "./describe.js";
 import { sampleCount } from "./localpath.js";
 
@@ -66,6 +67,7 @@ export class Run {
     this.recentSamples = [];
     this.flashes = [];
     this.expand = null;
+    this.search = new SearchState(); // cells, frontier and closed set (cells.js)
     this.connected = null;
     this.solution = null;
     this.finished = null;
@@ -137,6 +139,14 @@ export class Run {
       case "expand":
         c.expand++;
         this.expand = ev;
+        this.search.see(ev);
+        break;
+      case "cell":
+        this.search.see(ev);
+        this.items.push(cellItem(ev));
+        break;
+      case "frontier":
+        this.search.see(ev);
         break;
       case "connected":
         c.edges++;

@@ -23,6 +23,8 @@ const STRINGS = {
     "scene.label": "Scéna k plánování: kreslete překážky, umístěte start a cíl, sledujte plánovač",
     "legend.tree0": "startovní strom", "legend.tree1": "cílový strom", "legend.tree2": "cestovní mapa",
     "legend.rej": "zamítnuto", "legend.path": "cesta", "legend.dash": "couvání",
+    "choice.astar": "A*", "choice.dijkstra": "Dijkstrův algoritmus",
+    "legend.cell": "buňka", "legend.frontier": "okraj (fronta)", "legend.closed": "uzavřený vrchol",
     "label.start": "start", "label.goal": "cíl", "label.reverse": "couvání", "label.forward": "vpřed",
     // run bar
     "runbar": "Ovládání běhu", "run": "▶ Spustit", "run.title": "Spustit plánovač (R)",
