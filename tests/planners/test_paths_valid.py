@@ -50,7 +50,8 @@ CAR = {"hybrid-astar": ("hybrid-astar", {})}
 # The combinatorial planners, for the holonomic robot and the differential drive: swept over
 # their cases (deterministic, so one seed; both resolutions).
 # Cars' outlines turned holonomic have a circumscribed disc too large for their scenes.
-GRAPH = {"trapezoid": ("trapezoid", {}), "visibility_graph": ("visibility_graph", {})}
+GRAPH = {"trapezoid": ("trapezoid", {}), "visibility_graph": ("visibility_graph", {}),
+         "quadtree": ("quadtree", {}), "voronoi": ("voronoi", {})}
 # (example, model): each bundled example with its own robot, and turned into other robots where
 # the result is solvable (found by these planners at both seeds).
 CASES = [
