@@ -116,11 +116,14 @@ function paintQuery(ctx, cam, part, obstacles) {
   }
 }
 
-/** Everything the structures panel shows, on a cleared canvas (CSS-pixel camera `cam`). */
-export function paintStructures(ctx, cam, view) {
+/** Everything the structures panel shows (CSS-pixel camera `cam`), on a cleared canvas unless
+ * `clear` is false (a lesson demo paints it over its own scene). */
+export function paintStructures(ctx, cam, view, { clear = true } = {}) {
   const d = cam.dpr;
-  ctx.setTransform(1, 0, 0, 1, 0, 0);
-  ctx.clearRect(0, 0, ctx.canvas.width, ctx.canvas.height);
+  if (clear) {
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.clearRect(0, 0, ctx.canvas.width, ctx.canvas.height);
+  }
   ctx.setTransform(d, 0, 0, d, 0, 0);
   if (view.partition) {
     paintCells(ctx, cam, view.partition);

@@ -9,8 +9,9 @@ import pytest
 import shapely
 from playwright.sync_api import expect
 
-from .conftest import Applet
+from .conftest import RESULTS, Applet
 from .pages import module_applet
+from .test_lessons_core import Lesson
 
 LAYER_INK = """() => { const c = document.getElementById('structures-layer');
   const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
@@ -103,3 +104,52 @@ def test_czech_panel(chromium: Any, live_server: str) -> None:
         a.wait("p.structures.partition && p.structures.partition.kind === 'hgrid'")
         assert "navštíveno buněk" in a.page.locator("#structure-summary").inner_text()
         a.screenshot("structures-hgrid-cs")
+
+
+def test_lesson_demos_walk_the_broad_phase_and_count_the_volumes(chromium: Any,
+                                                                 live_server: str) -> None:
+    ctx = chromium.new_context(viewport={"width": 1280, "height": 900})
+    try:
+        lesson = Lesson(ctx.new_page(), live_server).open("/tutorials/collision-detection")
+        page = lesson.page
+        lesson.wait_state("demo-partition", "idle")
+        lesson.wait_state("demo-volumes", "idle")
+        page.click("#demo-partition [data-choice=quadtree]")
+        assert lesson.demo("demo-partition", "d.kind") == "quadtree"
+        seen = []
+        for _ in range(4):
+            lesson.click("demo-partition", "demo-step")
+            page.wait_for_function("n => document.querySelector('#demo-partition')"
+                                   ".dataset.steps == n", arg=str(len(seen) + 1))
+            seen += lesson.current_line("alg-broad")
+        assert seen == ["box", "cells", "collect", "narrow"]
+        q = lesson.demo("demo-partition", "d.answer.query")
+        assert set(q["colliding"]) <= set(q["candidates"])
+        lesson.click("demo-partition", "demo-run")
+        lesson.wait_state("demo-partition", "done")
+        totals = lesson.demo("demo-partition", "d.totals")
+        k = len(lesson.demo("demo-partition", "d.scene.obstacles"))
+        assert totals["hits"] <= totals["candidates"] < 30 * k
+        assert "narrow-phase tests instead of" in page.text_content("#demo-partition .narration")
+
+        rows = page.locator("#demo-volumes tr[data-kind]")
+        assert rows.evaluate_all("rs => rs.map(r => r.dataset.kind)") == [
+            "aabb", "obb", "circle", "hull", "discs", "exact"]
+        counts = lesson.demo("demo-volumes", "d.counts")
+        pairs = {v["kind"]: v["pairs"] for v in counts["volumes"]}
+        assert min(pairs.values()) >= counts["exact"]["pairs"]
+        assert pairs["hull"] <= min(pairs["aabb"], pairs["obb"], pairs["circle"])
+        page.click("#demo-volumes [data-choice=circle]")
+        assert page.get_attribute("#demo-volumes tr[data-kind=circle]", "aria-current") == "true"
+        lesson.click("demo-volumes", "demo-run")
+        lesson.wait_state("demo-volumes", "done")
+        assert lesson.demo("demo-volumes", "d.totals.candidates") == pairs["circle"]
+        RESULTS.mkdir(exist_ok=True)
+        for demo in ("demo-partition", "demo-volumes"):
+            page.locator(f"#{demo}").screenshot(path=str(RESULTS / f"lesson-{demo}.png"))
+        lesson.open("/cs/tutorials/collision-detection")
+        lesson.wait_state("demo-partition", "idle")
+        assert page.text_content("#structures") == "Které překážky testovat: mřížky a stromy"
+        lesson.clean()
+    finally:
+        ctx.close()

@@ -124,10 +124,12 @@ LESSONS: tuple[Lesson, ...] = (
     _lesson(4, "collision-detection", "2.2",
             ("Collision detection",
              "What pathviz checks for every pose: the bounds, a clearance grid, a cover of "
-             "discs and the exact polygon test."),
+             "discs and the exact polygon test; grids, quadtrees and bounding volumes that "
+             "decide which tests are needed."),
             ("Detekce kolizí",
              "Co pathviz kontroluje pro každou konfiguraci: hranice scény, mřížku volného "
-             "místa, pokrytí kruhy a přesný test polygonů."),
+             "místa, pokrytí kruhy a přesný test polygonů; mřížky, quadtree a obalová tělesa, "
+             "která rozhodují, které testy jsou potřeba."),
             ERICSON, LAVALLE),
     _lesson(5, "cell-decomposition", "3.1, 3.1.1, 3.1.2",
             ("Cell decomposition and graph search",

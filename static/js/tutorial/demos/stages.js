@@ -61,8 +61,29 @@ export function seeded(seed) {
   };
 }
 
+/**
+ * Reset, Step (one line, then paused) and Run (a line a frame while running and `more()`) for a
+ * demo walking poses line by line. `ready()` says whether a step may start (an asynchronous step
+ * still waiting for the server may not).
+ */
+export function bindWalk(shell, reset, stepOnce, more, ready = () => true) {
+  shell.bind({
+    reset,
+    step: () => { shell.setState("paused"); stepOnce(); },
+    run: () => {
+      shell.setState("running");
+      shell.loop(() => {
+        if (shell.state !== "running") return false;
+        if (ready()) stepOnce();
+        return shell.state === "running" && more();
+      });
+    },
+    pause: () => shell.setState("paused"),
+  });
+}
+
 /** The scene to triage: the applet's saved one when usable, else the example `fallback`. */
-async function userScene(fallback) {
+export async function userScene(fallback) {
   const session = loadSession();
   if (session?.scenario && !scenarioProblems(session.scenario).length) {
     return { scene: normalizeScenario(session.scenario), yours: true };
@@ -184,15 +205,7 @@ export async function mount(root) {
     shell.narrate(t("demo.ready"));
     shell.invalidate();
   };
-  shell.bind({
-    reset,
-    step: () => { shell.setState("paused"); stepOnce(); },
-    run: () => {
-      shell.setState("running");
-      shell.loop(() => shell.state === "running" && stepOnce() && shell.state === "running");
-    },
-    pause: () => shell.setState("paused"),
-  });
+  bindWalk(shell, reset, stepOnce, () => demo.i < n);
 
   const ask = el("button", "demo-predict");
   ask.type = "button";
@@ -230,13 +243,18 @@ function circle(ctx, cam, c, r, color, dashed = false) {
   ctx.setLineDash([]);
 }
 
-function paint(ctx, cam, demo) {
+/** The background, the bounds with their grid and the scene's obstacles, start and goal. */
+export function paintBackdrop(ctx, cam, scene) {
   ctx.setTransform(1, 0, 0, 1, 0, 0);
   ctx.fillStyle = COLORS.background;
   ctx.fillRect(0, 0, ctx.canvas.width, ctx.canvas.height);
   ctx.setTransform(cam.dpr, 0, 0, cam.dpr, 0, 0);
-  paintBoundsAndGrid(ctx, cam, demo.scene.bounds);
-  paintScene(ctx, cam, { scenario: demo.scene, editProblem: null, selection: null, draft: null });
+  paintBoundsAndGrid(ctx, cam, scene.bounds);
+  paintScene(ctx, cam, { scenario: scene, editProblem: null, selection: null, draft: null });
+}
+
+function paint(ctx, cam, demo) {
+  paintBackdrop(ctx, cam, demo.scene);
   for (const k of demo.decided) {
     const [sx, sy] = worldToScreen(cam, demo.poses[k][0], demo.poses[k][1]);
     const r = demo.answer.poses[k];
