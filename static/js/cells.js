@@ -72,30 +72,27 @@ export class SearchState {
   }
 }
 
+/** Circles of radius `r` px about the tree 2 poses of `ids`, as one path. */
+function circles(cam, run, ids, r) {
+  const path = new Path2D();
+  for (const id of ids) {
+    const p = run.pose(2, id);
+    if (!p) continue;
+    const [x, y] = worldToScreen(cam, p[0], p[1]);
+    path.moveTo(x + r, y);
+    path.arc(x, y, r, 0, 2 * Math.PI);
+  }
+  return path;
+}
+
 /** Rings on the frontier, dots on the closed set, at the run's tree 2 poses. */
 export function paintSearch(ctx, cam, run) {
   const s = run.search;
   if (!s || !s.active) return;
   const k = STYLE.scale;
-  const dots = new Path2D();
-  for (const id of s.closed) {
-    const p = run.pose(2, id);
-    if (!p) continue;
-    const [x, y] = worldToScreen(cam, p[0], p[1]);
-    dots.moveTo(x + 3 * k, y);
-    dots.arc(x, y, 3 * k, 0, 2 * Math.PI);
-  }
   ctx.fillStyle = CLOSED_COLOR;
-  ctx.fill(dots);
-  const rings = new Path2D();
-  for (const id of s.frontier.keys()) {
-    const p = run.pose(2, id);
-    if (!p) continue;
-    const [x, y] = worldToScreen(cam, p[0], p[1]);
-    rings.moveTo(x + 5 * k, y);
-    rings.arc(x, y, 5 * k, 0, 2 * Math.PI);
-  }
+  ctx.fill(circles(cam, run, s.closed, 3 * k));
   ctx.strokeStyle = FRONTIER_COLOR;
   ctx.lineWidth = 2.5 * k;
-  ctx.stroke(rings);
+  ctx.stroke(circles(cam, run, s.frontier.keys(), 5 * k));
 }

@@ -6,9 +6,9 @@ from __future__ import annotations
 from typing import Any
 
 import pytest
+
 from helpers import example_as
 from pathcheck import path_problems
-
 from pathviz.events import (
     CellAdded,
     EdgeAdded,
