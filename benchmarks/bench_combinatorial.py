@@ -112,7 +112,8 @@ def main() -> int:
               f"ratio {tri_ms / dec_ms:.1f}x\n")
     vis_ms, vis = median_ms(lambda: visibility_graph(free, s, g), args.repeat)
     edges = sum(1 for _ in vis.graph.edges())
-    brute_ms, brute_edges = median_ms(lambda: brute_visibility(free, s, g), max(1, args.repeat // 2))
+    brute_ms, brute_edges = median_ms(lambda: brute_visibility(free, s, g),
+                                      max(1, args.repeat // 2))
     out.write(f"  visibility graph (grid walk):        {vis_ms:7.1f} ms  ({len(vis.graph)} "
               f"vertices, {edges} edges)\n")
     out.write(f"  peer: every segment against every edge: {brute_ms:7.1f} ms  ({brute_edges} "
