@@ -34,7 +34,9 @@ def deployment(postgres, tmp_path_factory) -> Any:
     folder = tmp_path_factory.mktemp("deployment")
     db = postgres.url("deploy")
     a, b, proxy = free_ports(3)
-    procs = [start_pathviz(port, db, folder) for port in (a, b)]
+    # one planner worker process each (PATHVIZ_WORKERS): the runs take the serving path, and
+    # six interpreters do not start at once on a small machine
+    procs = [start_pathviz(port, db, folder, {"PATHVIZ_WORKERS": "1"}) for port in (a, b)]
     nginx = Nginx(folder / "nginx", site_conf(proxy, [a, b]))
     try:
         for proc, port in zip(procs, (a, b), strict=True):
