@@ -118,7 +118,8 @@ def _planners(args: argparse.Namespace) -> int:
             _out(textwrap.fill(cls.description, 96, initial_indent="  ", subsequent_indent="  "))
         models = getattr(cls, "models", None)
         if models is not None:
-            _out(f"  robot models: {', '.join(models)} only")
+            why = getattr(cls, "why_not", "")
+            _out(f"  robot models: {', '.join(models)} only" + (f" ({why})" if why else ""))
         for p in cls.params:
             rng = f" [{p.low:g}..{p.high:g}]" if p.low is not None and p.high is not None else ""
             unit = f" {p.unit}" if p.unit else ""
@@ -141,7 +142,7 @@ def _serve(args: argparse.Namespace) -> int:
     from pathviz.web.store import StoreError
 
     try:
-        serve(args.host, args.port, args.db)
+        serve(args.host, args.port, args.db, workers=args.workers)
     except (ServeError, StoreError) as exc:  # checked before serving: one line, no traceback
         sys.stderr.write(f"pathviz: error: {exc}\n")
         return 2
@@ -187,6 +188,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--db", default=None, metavar="FILE_OR_URL",
                    help="SQLite file for saved scenarios, or a postgresql:// URL of a "
                    "database that several servers share (docs/deployment.md)")
+    p.add_argument("--workers", type=int, default=None, metavar="N",
+                   help="planner worker processes (default: PATHVIZ_WORKERS, else one per "
+                   "core; 0 plans in threads of the server process)")
     p.set_defaults(func=_serve)
     return ap
 
