@@ -9,8 +9,7 @@ import numpy as np
 import shapely
 from numpy.typing import NDArray
 
-__all__ = ["Cells", "Visit", "TooManyCells", "MAX_CELLS", "members_of", "overlapping", "union",
-           "polygons_of"]
+__all__ = ["Cells", "Visit", "TooManyCells", "MAX_CELLS", "members_of", "polygons_of"]
 
 MAX_CELLS = 40_000
 """Most cells one partition may have (a request asking for more is refused)."""
@@ -55,12 +54,6 @@ class Cells:
         return int(self.boxes.shape[0])
 
 
-def overlapping(boxes: NDArray[np.float64], box: NDArray[np.float64]) -> NDArray[np.bool_]:
-    """Which closed ``boxes`` (C, 4) meet the closed ``box`` (4,)."""
-    return np.asarray((boxes[:, 0] <= box[2]) & (box[0] <= boxes[:, 2])
-                      & (boxes[:, 1] <= box[3]) & (box[1] <= boxes[:, 3]))
-
-
 def members_of(polys: NDArray[np.object_], boxes: NDArray[np.float64],
                near: Callable[[int], NDArray[np.int64]]) -> tuple[NDArray[np.int64], ...]:
     """Per cell, the obstacles whose polygon meets it; ``near(j)`` lists the cells obstacle ``j``
@@ -74,12 +67,6 @@ def members_of(polys: NDArray[np.object_], boxes: NDArray[np.float64],
         for i in idx[shapely.intersects(poly, cand)]:
             found[int(i)].append(j)
     return tuple(np.array(f, dtype=np.int64) for f in found)
-
-
-def union(members: tuple[NDArray[np.int64], ...], cells: NDArray[np.int64]) -> NDArray[np.int64]:
-    """The sorted obstacles held by any of ``cells``."""
-    parts = [members[int(i)] for i in cells]
-    return np.unique(np.concatenate(parts)) if parts else np.zeros(0, dtype=np.int64)
 
 
 def polygons_of(obstacles: list[NDArray[np.float64]]) -> NDArray[np.object_]:

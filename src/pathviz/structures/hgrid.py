@@ -91,17 +91,26 @@ def hierarchical_grid(bounds: NDArray[np.float64], obstacles: list[NDArray[np.fl
     members = tuple(np.array(found[k][1], dtype=np.int64) for k in keys)
     used = sorted({k[0] for k in keys})
 
+    held = {k: v[1] for k, v in found.items()}
+    x0, y0 = float(bounds[0]), float(bounds[1])
+
     def query(box: NDArray[np.float64]) -> Visit:
-        vb, vl, cand = [], [], set()
+        # plain floats, the same arithmetic as the cells' boxes: a query meets few cells
+        qx0, qy0, qx1, qy1 = (float(v) for v in box)
+        vb: list[tuple[float, float, float, float]] = []
+        vl: list[int] = []
+        cand: set[int] = set()
         for lv in used:
-            ix, iy, b = _meeting(bounds, sides[lv], box)
-            vb.append(b)
-            vl.append(np.full(b.shape[0], lv, dtype=np.int64))
-            for x, y in zip(ix, iy, strict=True):
-                if (lv, int(x), int(y)) in found:
-                    cand.update(found[(lv, int(x), int(y))][1])
-        return Visit(np.vstack(vb) if vb else np.zeros((0, 4)),
-                     np.concatenate(vl) if vl else np.zeros(0, dtype=np.int64),
+            s = sides[lv]
+            nx, ny = _size(bounds, s)
+            for iy in index_range(qy0, qy1, y0, s, ny):
+                for ix in index_range(qx0, qx1, x0, s, nx):
+                    b = (x0 + ix * s, y0 + iy * s, x0 + (ix + 1) * s, y0 + (iy + 1) * s)
+                    if b[0] <= qx1 and qx0 <= b[2] and b[1] <= qy1 and qy0 <= b[3]:
+                        vb.append(b)
+                        vl.append(lv)
+                        cand.update(held.get((lv, ix, iy), ()))
+        return Visit(np.array(vb, dtype=np.float64).reshape(-1, 4), np.array(vl, dtype=np.int64),
                      np.array(sorted(cand), dtype=np.int64))
 
     return Cells("hgrid", boxes, np.array([k[0] for k in keys], dtype=np.int64),

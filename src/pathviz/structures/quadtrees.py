@@ -12,7 +12,7 @@ import numpy as np
 import shapely
 from numpy.typing import NDArray
 
-from pathviz.structures.cells import MAX_CELLS, Cells, TooManyCells, Visit, polygons_of, union
+from pathviz.structures.cells import MAX_CELLS, Cells, TooManyCells, Visit, polygons_of
 
 __all__ = ["quadtree", "MAX_DEPTH"]
 
@@ -67,20 +67,27 @@ def quadtree(bounds: NDArray[np.float64], obstacles: list[NDArray[np.float64]],
     leaf = child < 0
     held_by = tuple(m if leaf[i] else np.zeros(0, dtype=np.int64) for i, m in enumerate(members))
 
+    rows, first = box_arr.tolist(), child.tolist()
+    held = [m.tolist() for m in held_by]
+    depths = np.asarray(depth, dtype=np.int64)
+
     def query(box: NDArray[np.float64]) -> Visit:
+        qx0, qy0, qx1, qy1 = (float(v) for v in box)
         reached: list[int] = []
+        cand: set[int] = set()
         stack = [0]
         while stack:
             i = stack.pop()
-            b = box_arr[i]
-            if not (b[0] <= box[2] and box[0] <= b[2] and b[1] <= box[3] and box[1] <= b[3]):
+            b = rows[i]
+            if not (b[0] <= qx1 and qx0 <= b[2] and b[1] <= qy1 and qy0 <= b[3]):
                 continue
-            if leaf[i]:
+            if first[i] < 0:
                 reached.append(i)
+                cand.update(held[i])
             else:
-                stack.extend(range(child[i], child[i] + 4))
+                stack.extend(range(first[i], first[i] + 4))
         cells = np.array(sorted(reached), dtype=np.int64)
-        return Visit(box_arr[cells].reshape(-1, 4), np.asarray(depth, dtype=np.int64)[cells],
-                     union(held_by, cells))
+        return Visit(box_arr[cells].reshape(-1, 4), depths[cells],
+                     np.array(sorted(cand), dtype=np.int64))
 
     return Cells("quadtree", box_arr, np.array(depth, dtype=np.int64), leaf, held_by, query)

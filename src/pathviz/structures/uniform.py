@@ -15,7 +15,6 @@ from pathviz.structures.cells import (
     Visit,
     members_of,
     polygons_of,
-    union,
 )
 
 __all__ = ["uniform_grid", "grid_boxes", "index_range", "cells_in"]
@@ -75,12 +74,21 @@ def uniform_grid(bounds: NDArray[np.float64], obstacles: list[NDArray[np.float64
     obox = shapely.bounds(polys) if len(polys) else np.zeros((0, 4))
     members = members_of(polys, boxes, lambda j: cells_in(obox[j], bounds, cell, nx, ny))
 
+    rows, held = boxes.tolist(), [m.tolist() for m in members]
+
     def query(box: NDArray[np.float64]) -> Visit:
-        near = cells_in(box, bounds, cell, nx, ny)
-        b = boxes[near]
-        hit = near[(b[:, 0] <= box[2]) & (box[0] <= b[:, 2]) & (b[:, 1] <= box[3])
-                   & (box[1] <= b[:, 3])]
-        return Visit(boxes[hit], np.zeros(hit.size, dtype=np.int64), union(members, hit))
+        # plain floats and lists: a query meets a handful of cells, too few for numpy to pay
+        qx0, qy0, qx1, qy1 = (float(v) for v in box)
+        hit: list[int] = []
+        cand: set[int] = set()
+        for iy in index_range(qy0, qy1, float(bounds[1]), cell, ny):
+            for ix in index_range(qx0, qx1, float(bounds[0]), cell, nx):
+                b = rows[iy * nx + ix]
+                if b[0] <= qx1 and qx0 <= b[2] and b[1] <= qy1 and qy0 <= b[3]:
+                    hit.append(iy * nx + ix)
+                    cand.update(held[iy * nx + ix])
+        return Visit(boxes[hit].reshape(-1, 4), np.zeros(len(hit), dtype=np.int64),
+                     np.array(sorted(cand), dtype=np.int64))
 
     n = boxes.shape[0]
     return Cells("grid", boxes, np.zeros(n, dtype=np.int64), np.ones(n, dtype=bool), members,
