@@ -90,3 +90,18 @@ def test_cars_and_unknown_searches_are_refused_at_the_field():
     with pytest.raises(ScenarioError, match="must be one of astar, dijkstra") as e:
         plan(example_as("open_holonomic", "holonomic"), "visibility_graph", {"search": "bfs"})
     assert e.value.errors[0]["loc"] == ["params", "search"]
+
+
+def test_the_search_is_a_word_parameter_with_its_choices():
+    from pathviz.params import parse_assignment
+    from pathviz.planners import PLANNERS
+
+    params = PLANNERS["trapezoid"].params
+    assert parse_assignment("search=dijkstra", params) == ("search", "dijkstra")
+    with pytest.raises(ScenarioError, match="must be one of astar, dijkstra"):
+        parse_assignment("search=greedy", params)
+    info = next(p for p in PLANNERS["visibility_graph"].describe()["params"]
+                if p["name"] == "search")
+    assert info["type"] == "str" and info["default"] == "astar"
+    assert info["choices"] == ["astar", "dijkstra"]
+    assert PLANNERS["trapezoid"].describe()["models"] == ["holonomic", "diff_drive"]
