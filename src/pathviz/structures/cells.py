@@ -55,22 +55,29 @@ class Cells:
 
 
 def members_of(polys: NDArray[np.object_], boxes: NDArray[np.float64],
-               near: Callable[[int], NDArray[np.int64]]) -> tuple[NDArray[np.int64], ...]:
+               near: Callable[[int], list[int]]) -> tuple[NDArray[np.int64], ...]:
     """Per cell, the obstacles whose polygon meets it; ``near(j)`` lists the cells obstacle ``j``
-    might meet (a superset; each is then tested exactly)."""
-    found: list[list[int]] = [[] for _ in range(boxes.shape[0])]
-    for j, poly in enumerate(polys):
+    might meet (a superset; every pair is then tested exactly, in one vectorised call)."""
+    js, cells = [], []
+    for j in range(len(polys)):
         idx = near(j)
-        if idx.size == 0:
-            continue
-        cand = shapely.box(boxes[idx, 0], boxes[idx, 1], boxes[idx, 2], boxes[idx, 3])
-        for i in idx[shapely.intersects(poly, cand)]:
-            found[int(i)].append(j)
-    return tuple(np.array(f, dtype=np.int64) for f in found)
+        js.extend([j] * len(idx))
+        cells.extend(idx)
+    jj, cc = np.array(js, dtype=np.int64), np.array(cells, dtype=np.int64)
+    found: list[list[int]] = [[] for _ in range(boxes.shape[0])]
+    if jj.size:
+        b = boxes[cc]
+        hit = shapely.intersects(polys[jj], shapely.box(b[:, 0], b[:, 1], b[:, 2], b[:, 3]))
+        for j, c in zip(jj[hit].tolist(), cc[hit].tolist(), strict=True):
+            found[c].append(j)
+    return tuple(np.array(sorted(f), dtype=np.int64) for f in found)
 
 
 def polygons_of(obstacles: list[NDArray[np.float64]]) -> NDArray[np.object_]:
     """Shapely polygons of ``obstacles`` ((k, 2) vertex arrays of any sizes), as an array."""
-    out = np.empty(len(obstacles), dtype=object)
-    out[:] = [shapely.Polygon(o) for o in obstacles]
-    return out
+    if not obstacles:
+        return np.zeros(0, dtype=object)
+    sizes = [len(o) for o in obstacles]
+    owner = np.repeat(np.arange(len(sizes)), sizes)
+    rings = shapely.linearrings(np.vstack(obstacles), indices=owner)
+    return np.asarray(shapely.polygons(rings), dtype=object)

@@ -36,27 +36,9 @@ def level_of(extent: float, cell: float, levels: int) -> int:
     return level
 
 
-def _boxes(bounds: NDArray[np.float64], side: float, xs: range, ys: range
-           ) -> tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.float64]]:
-    ix, iy = (a.ravel() for a in np.meshgrid(np.array(xs, dtype=np.int64),
-                                             np.array(ys, dtype=np.int64)))
-    boxes = np.column_stack([bounds[0] + ix * side, bounds[1] + iy * side,
-                             bounds[0] + (ix + 1) * side, bounds[1] + (iy + 1) * side])
-    return ix, iy, boxes.astype(np.float64).reshape(-1, 4)
-
-
 def _size(bounds: NDArray[np.float64], side: float) -> tuple[int, int]:
     return (max(1, math.ceil((bounds[2] - bounds[0]) / side - 1e-9)),
             max(1, math.ceil((bounds[3] - bounds[1]) / side - 1e-9)))
-
-
-def _meeting(bounds: NDArray[np.float64], side: float, box: NDArray[np.float64]
-             ) -> tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.float64]]:
-    nx, ny = _size(bounds, side)
-    ix, iy, b = _boxes(bounds, side, index_range(box[0], box[2], bounds[0], side, nx),
-                       index_range(box[1], box[3], bounds[1], side, ny))
-    on = (b[:, 0] <= box[2]) & (box[0] <= b[:, 2]) & (b[:, 1] <= box[3]) & (box[1] <= b[:, 3])
-    return ix[on], iy[on], b[on]
 
 
 def hierarchical_grid(bounds: NDArray[np.float64], obstacles: list[NDArray[np.float64]],
@@ -78,14 +60,23 @@ def hierarchical_grid(bounds: NDArray[np.float64], obstacles: list[NDArray[np.fl
                            "a larger cell")
     sides = tuple(cell * 2.0**lv for lv in range(levels))
     polys = polygons_of(obstacles)
-    found: dict[tuple[int, int, int], tuple[NDArray[np.float64], list[int]]] = {}
-    for j, poly in enumerate(polys):
-        ob = np.asarray(shapely.bounds(poly))
-        lv = level_of(max(ob[2] - ob[0], ob[3] - ob[1]), cell, levels)
-        ix, iy, b = _meeting(bounds, sides[lv], ob)
-        hit = shapely.intersects(poly, shapely.box(b[:, 0], b[:, 1], b[:, 2], b[:, 3]))
-        for x, y, bx in zip(ix[hit], iy[hit], b[hit], strict=True):
-            found.setdefault((lv, int(x), int(y)), (bx, []))[1].append(j)
+    obox = (shapely.bounds(polys) if len(polys) else np.zeros((0, 4))).tolist()
+    pairs: list[tuple[int, int, int, int]] = []  # (obstacle, level, ix, iy) that may meet
+    for j, (bx0, by0, bx1, by1) in enumerate(obox):
+        lv = level_of(max(bx1 - bx0, by1 - by0), cell, levels)
+        nx, ny = _size(bounds, sides[lv])
+        pairs.extend((j, lv, ix, iy)
+                     for iy in index_range(by0, by1, float(bounds[1]), sides[lv], ny)
+                     for ix in index_range(bx0, bx1, float(bounds[0]), sides[lv], nx))
+    found: dict[tuple[int, int, int], tuple[list[float], list[int]]] = {}
+    if pairs:
+        p = np.array(pairs, dtype=np.int64)
+        side = np.array(sides)[p[:, 1]]
+        b = np.column_stack([bounds[0] + p[:, 2] * side, bounds[1] + p[:, 3] * side,
+                             bounds[0] + (p[:, 2] + 1) * side, bounds[1] + (p[:, 3] + 1) * side])
+        hit = shapely.intersects(polys[p[:, 0]], shapely.box(b[:, 0], b[:, 1], b[:, 2], b[:, 3]))
+        for (j, lv, ix, iy), bx in zip(p[hit].tolist(), b[hit].tolist(), strict=True):
+            found.setdefault((lv, ix, iy), (bx, []))[1].append(j)
     keys = sorted(found)
     boxes = np.array([found[k][0] for k in keys], dtype=np.float64).reshape(-1, 4)
     members = tuple(np.array(found[k][1], dtype=np.int64) for k in keys)

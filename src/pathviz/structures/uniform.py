@@ -44,14 +44,12 @@ def index_range(lo: float, hi: float, origin: float, cell: float, n: int) -> ran
     return range(a, b + 1)
 
 
-def cells_in(box: NDArray[np.float64], bounds: NDArray[np.float64], cell: float, nx: int,
-              ny: int) -> NDArray[np.int64]:
-    xs = index_range(box[0], box[2], bounds[0], cell, nx)
-    ys = index_range(box[1], box[3], bounds[1], cell, ny)
-    if not xs or not ys:
-        return np.zeros(0, dtype=np.int64)
-    ix, iy = np.meshgrid(np.array(xs), np.array(ys))
-    return np.asarray((iy * nx + ix).ravel(), dtype=np.int64)
+def cells_in(box: list[float], bounds: NDArray[np.float64], cell: float, nx: int,
+             ny: int) -> list[int]:
+    """Indices of the cells the closed ``box`` may meet (a superset, see :func:`index_range`)."""
+    xs = index_range(box[0], box[2], float(bounds[0]), cell, nx)
+    return [iy * nx + ix for iy in index_range(box[1], box[3], float(bounds[1]), cell, ny)
+            for ix in xs]
 
 
 def uniform_grid(bounds: NDArray[np.float64], obstacles: list[NDArray[np.float64]],
@@ -71,7 +69,7 @@ def uniform_grid(bounds: NDArray[np.float64], obstacles: list[NDArray[np.float64
     bounds = np.asarray(bounds, dtype=np.float64)
     boxes, nx, ny = grid_boxes(bounds, cell)
     polys = polygons_of(obstacles)
-    obox = shapely.bounds(polys) if len(polys) else np.zeros((0, 4))
+    obox = (shapely.bounds(polys) if len(polys) else np.zeros((0, 4))).tolist()
     members = members_of(polys, boxes, lambda j: cells_in(obox[j], bounds, cell, nx, ny))
 
     rows, held = boxes.tolist(), [m.tolist() for m in members]
