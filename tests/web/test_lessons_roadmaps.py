@@ -9,6 +9,7 @@ from html.parser import HTMLParser
 
 import pytest
 
+from pathviz.planners import PLANNERS
 from pathviz.web.assets import asset_dir
 from pathviz.web.lessons import LANGS, LESSONS, find, lesson_url
 
@@ -17,7 +18,6 @@ pytestmark = pytest.mark.timeout(30)
 SLUGS = ("cell-decomposition", "voronoi-roadmap")
 JS = asset_dir("static") / "js" / "tutorial"
 EXERCISES = ("settle", "cell-entered", "cell-state", "retract")
-PLANNERS = {"trapezoid", "quadtree", "voronoi", "visibility_graph"}
 
 
 class _Page(HTMLParser):
@@ -107,6 +107,7 @@ def test_both_languages_have_the_same_demos_and_lines(client, slug):
     en, cs = (_parse(client.get(lesson_url(slug, lang)).text) for lang in ("en", "cs"))
     assert en.code == cs.code
     keep = ("id", "data-demo", "data-scene", "data-planner", "data-params", "data-lines",
-            "data-exercise", "data-pseudocode", "data-pseudocode-more", "data-search-switch")
+            "data-exercise", "data-pseudocode", "data-pseudocode-more", "data-search-switch",
+            "data-start", "data-goal")
     assert [{k: d.get(k) for k in keep} for d in en.demos] == \
         [{k: d.get(k) for k in keep} for d in cs.demos]

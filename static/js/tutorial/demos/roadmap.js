@@ -3,6 +3,7 @@
 // add, each switched on by a data-* option:
 //   exercise       settle | cell-entered | cell-state | retract (lessons/roadmap_predict.js)
 //   search-switch  buttons for Dijkstra or A* (the planners' `search` parameter); a change resets
+//   start, goal    JSON poses replacing the example's
 // After a run a read-out gives the settled vertices, the path's length and its least clearance.
 // A planner this server does not have is said so, and the demo stays off.
 
@@ -22,30 +23,36 @@ register({
     "roadmap.search": "Search:", "roadmap.astar": "A*", "roadmap.dijkstra": "Dijkstra",
     "roadmap.readout": "Settled {settled} vertices; path {length} m, least clearance {clearance} m.",
     "roadmap.readout_none": "Settled {settled} vertices; no path: {reason}",
-    "roadmap.settle_prompt": "The frontier is ringed. Which vertex will the search settle next? Click it.",
-    "roadmap.settled": "It settled vertex {id} (f = {value}).",
-    "roadmap.cell_prompt": "The search walks from cell to cell. Which cell will it enter next? Click inside it.",
+    "roadmap.settle_prompt": "Vertex {id} (filled) has just been settled; its open neighbours now enter the frontier (all ringed). Which vertex will the search settle next? Click it.",
+    "roadmap.settled": "It settled vertex {id}: g = {g} m, f = g + h = {f} m.",
+    "roadmap.cell_prompt": "The search walks from cell to cell; the filled vertex was settled last, the ringed ones may come next. Which cell will it enter next? Click inside it.",
     "roadmap.entered": "It entered cell {id} (outlined).",
     "roadmap.state_prompt": "This mixed cell is split into four. Is the marked quarter free, full or mixed?",
     "roadmap.state_was": "The quarter is {state}.",
     "roadmap.free": "free", "roadmap.full": "full", "roadmap.mixed": "mixed",
     "roadmap.no_search": "The run ended before the search got that far.",
     "roadmap.no_cell": "The run ended before another cell came.",
+    "roadmap.retract_prompt": "The diagram is drawn and the start is placed. Where will its retraction join the diagram?",
+    "roadmap.joined": "The start moved {d} m straight away from its nearest obstacle to join the diagram.",
+    "roadmap.no_join": "The run ended before the start joined the diagram.",
   },
   cs: {
     "roadmap.unavailable": "Tento server nemá plánovač „{planner}“, a tak zde ukázka běžet nemůže.",
     "roadmap.search": "Prohledávání:", "roadmap.astar": "A*", "roadmap.dijkstra": "Dijkstra",
     "roadmap.readout": "Uzavřeno {settled} uzlů; cesta {length} m, nejmenší odstup {clearance} m.",
     "roadmap.readout_none": "Uzavřeno {settled} uzlů; cesta není: {reason}",
-    "roadmap.settle_prompt": "Fronta je zakroužkovaná. Který uzel prohledávání uzavře jako další? Klikněte na něj.",
-    "roadmap.settled": "Uzavřelo uzel {id} (f = {value}).",
-    "roadmap.cell_prompt": "Prohledávání postupuje z buňky do buňky. Do které buňky vstoupí jako do další? Klikněte do ní.",
+    "roadmap.settle_prompt": "Uzel {id} (vyplněný) byl právě uzavřen; jeho otevření sousedé teď vstoupí do fronty (zakroužkované jsou všechny). Který uzel prohledávání uzavře jako další? Klikněte na něj.",
+    "roadmap.settled": "Uzavřelo uzel {id}: g = {g} m, f = g + h = {f} m.",
+    "roadmap.cell_prompt": "Prohledávání postupuje z buňky do buňky; vyplněný uzel byl uzavřen naposledy, zakroužkované mohou přijít na řadu. Do které buňky vstoupí jako do další? Klikněte do ní.",
     "roadmap.entered": "Vstoupilo do buňky {id} (orámovaná).",
     "roadmap.state_prompt": "Tato smíšená buňka se dělí na čtyři. Je vyznačená čtvrtina volná, plná, nebo smíšená?",
     "roadmap.state_was": "Čtvrtina je {state}.",
     "roadmap.free": "volná", "roadmap.full": "plná", "roadmap.mixed": "smíšená",
     "roadmap.no_search": "Běh skončil dřív, než se prohledávání dostalo tak daleko.",
     "roadmap.no_cell": "Běh skončil dřív, než přišla další buňka.",
+    "roadmap.retract_prompt": "Diagram je vykreslený a start umístěný. Kde se start retrakcí napojí na diagram?",
+    "roadmap.joined": "Start se posunul o {d} m přímo od nejbližší překážky a napojil se na diagram.",
+    "roadmap.no_join": "Běh skončil dřív, než se start napojil na diagram.",
   },
 });
 
@@ -55,6 +62,12 @@ export async function mount(root) {
   if (!planners.some((p) => p.name === d.planner)) return unavailable(root, d.planner);
   const demo = await mountLab(root);
   const { shell, sr } = demo;
+  if (d.start || d.goal) { // the example with another start or goal (JSON poses)
+    const sc = sr.scenario;
+    await sr.load({ ...sc, start: d.start ? JSON.parse(d.start) : sc.start, goal: d.goal ? JSON.parse(d.goal) : sc.goal });
+    shell.invalidate();
+  }
+  demo.tolerance = Number(d.tolerance ?? 0.5);
   const track = new SearchTrack();
   Object.assign(demo, { track, ask: null, answerCell: null });
   const main = Pseudocode.byId(d.pseudocode);
@@ -66,7 +79,7 @@ export async function mount(root) {
   const reset = () => {
     labReset();
     track.reset();
-    Object.assign(demo, { ask: null, answerCell: null });
+    Object.assign(demo, { ask: null, answerCell: null, result: null });
     readout.textContent = "";
   };
   shell.bind({ reset });
@@ -81,7 +94,10 @@ export async function mount(root) {
     if (main && demo.line && main.number(demo.line) === null && main.number("search") !== null) {
       main.highlight(ev.type === "solution" || ev.type === "finished" ? "return" : "search");
     }
-    if (ev.type === "finished") readout.textContent = summary(track, sr.scenario);
+    if (ev.type === "finished") {
+      demo.result = result(track, sr.scenario);
+      readout.textContent = summary(demo.result, track);
+    }
   };
 
   if (d.exercise) {
@@ -120,11 +136,16 @@ export async function mount(root) {
   return demo;
 }
 
-function summary(track, scenario) {
-  const settled = track.closed.size;
+/** {settled, length, clearance} of a finished run (length and clearance null without a path). */
+function result(track, scenario) {
   const sol = track.solution;
-  if (!sol) return t("roadmap.readout_none", { settled, reason: track.finished?.reason ?? "" });
-  return t("roadmap.readout", { settled, length: num(sol.length), clearance: num(leastClearance(sol.poses, scenario)) });
+  return { settled: track.closed.size, length: sol ? sol.length : null,
+    clearance: sol ? leastClearance(sol.poses, scenario) : null };
+}
+
+function summary(r, track) {
+  if (r.length === null) return t("roadmap.readout_none", { settled: r.settled, reason: track.finished?.reason ?? "" });
+  return t("roadmap.readout", { settled: r.settled, length: num(r.length), clearance: num(r.clearance) });
 }
 
 /** Dijkstra / A* buttons (aria-pressed) that set the run's `search` parameter and reset. */
@@ -162,15 +183,15 @@ function paintAsk(ctx, cam, demo) {
   ctx.setTransform(cam.dpr, 0, 0, cam.dpr, 0, 0);
   const ask = demo.ask;
   if (ask?.kind === "frontier") {
-    ctx.strokeStyle = "#0072b2";
+    ctx.strokeStyle = ctx.fillStyle = "#0072b2";
     ctx.lineWidth = 2.5;
-    for (const id of demo.track.frontier.keys()) {
+    for (const id of [...demo.track.candidates(), ask.settled]) {
       const p = demo.track.vertices.get(id);
       if (!p) continue;
       const [x, y] = worldToScreen(cam, p[0], p[1]);
       ctx.beginPath();
-      ctx.arc(x, y, 8, 0, 2 * Math.PI);
-      ctx.stroke();
+      ctx.arc(x, y, id === ask.settled ? 6 : 8, 0, 2 * Math.PI);
+      if (id === ask.settled) ctx.fill(); else ctx.stroke();
     }
   }
   const poly = ask?.kind === "quarter" ? ask.polygon : demo.answerCell?.polygon;

@@ -14,10 +14,13 @@ export class SearchTrack {
   reset() {
     this.cells = new Map(); // id -> {id, polygon, state, depth}
     this.vertices = new Map(); // id -> [x, y]
+    this.adj = new Map(); // id -> ids joined to it by an edge
     this.frontier = new Map(); // id -> {g, f}
     this.closed = new Set();
     this.order = []; // settled vertex ids, in order
     this.entered = new Set(); // cells a settled vertex lies strictly inside
+    this.settled = null; // the last settled vertex: {id, g, f}
+    this.startNode = this.startJoin = null;
     this.solution = null;
     this.finished = null;
   }
@@ -26,11 +29,20 @@ export class SearchTrack {
   see(ev) {
     if (ev.type === "cell") {
       this.cells.set(ev.id, { id: ev.id, polygon: ev.polygon, state: ev.state, depth: ev.depth ?? null });
+    } else if (ev.type === "node" && ev.tree === 0) {
+      if (ev.parent === null || ev.parent === undefined) this.startNode = ev;
+      else this.startJoin = ev; // the start's retraction onto a roadmap (Voronoi)
     } else if (ev.type === "node" && ev.tree === 2) {
       this.vertices.set(ev.id, [ev.pose[0], ev.pose[1]]);
+    } else if (ev.type === "edge" && ev.tree === 2) {
+      for (const [a, b] of [[ev.a, ev.b], [ev.b, ev.a]]) {
+        if (!this.adj.has(a)) this.adj.set(a, []);
+        this.adj.get(a).push(b);
+      }
     } else if (ev.type === "frontier") {
       this.frontier.set(ev.id, { g: ev.g, f: ev.f });
     } else if (ev.type === "expand" && ev.tree === 2) {
+      this.settled = { id: ev.id, ...this.frontier.get(ev.id) }; // its g and f when it left
       this.frontier.delete(ev.id);
       this.closed.add(ev.id);
       this.order.push(ev.id);
@@ -61,10 +73,20 @@ export class SearchTrack {
     return null;
   }
 
-  /** The frontier vertex nearest to `p`: [id, distance] or null. */
-  nearestFrontier(p) {
+  /**
+   * The vertices the next settle may pick once the vertex just settled has relaxed its edges:
+   * the frontier and that vertex's neighbours that are not closed.
+   */
+  candidates() {
+    const out = new Set(this.frontier.keys());
+    for (const w of this.adj.get(this.settled?.id) ?? []) if (!this.closed.has(w)) out.add(w);
+    return out;
+  }
+
+  /** The candidate vertex nearest to `p`: [id, distance] or null. */
+  nearestCandidate(p) {
     let best = null;
-    for (const id of this.frontier.keys()) {
+    for (const id of this.candidates()) {
       const q = this.vertices.get(id);
       if (!q) continue;
       const d = Math.hypot(q[0] - p[0], q[1] - p[1]);
