@@ -56,8 +56,9 @@ def test_the_graph_joins_the_cells_of_each_free_region_and_no_others(obs, r):
              for c in polys]
     for a in range(len(d)):
         for b in range(a + 1, min(len(d), a + 6)):
-            joined = shortest_path(g, a, b).path is not None
-            assert joined == (owner[a] == owner[b]), (a, b)
+            astar, dijkstra = shortest_path(g, a, b), shortest_path(g, a, b, "dijkstra")
+            assert (astar.path is not None) == (owner[a] == owner[b]), (a, b)
+            assert astar.cost == dijkstra.cost or abs(astar.cost - dijkstra.cost) <= 1e-9
 
 
 def test_a_square_in_a_box_gives_four_cells_round_it():
