@@ -14,8 +14,8 @@ the poses in between, sampled four times finer, must not overlap an obstacle (or
 by ``resolution / 2`` or more: the footprint against the obstacles shrunk by that much, and the
 footprint shrunk by that much against the obstacles.
 
-Trailer paths are refused: their local paths carry no hitch angle, so the trailer's motion
-cannot be checked from them (and pathviz does not plan for trailers yet).
+Trailer paths are checked by ``pathcheck_trailer`` (:func:`path_problems` hands them over): the
+hitch angle is integrated there from the car's motion, and both bodies are tested.
 """
 
 from __future__ import annotations
@@ -51,7 +51,8 @@ class Robot:
     def of(cls, scenario: Any) -> Robot:
         spec = scenario.robot
         if spec.model not in KINDS:
-            raise ValueError(f"no independent check for {spec.model!r} paths (no hitch angles)")
+            raise ValueError(f"no {spec.model!r} robot here: trailer paths (hitch angles) are "
+                         "checked by pathcheck_trailer")
         radius = spec.turning_radius if spec.model in ("dubins", "reeds_shepp") else None
         return cls(spec.model, np.array(spec.footprint, dtype=float), radius)
 
@@ -292,6 +293,10 @@ def _fine(chain: list[tuple[np.ndarray, Seg]], robot: Robot, step: float
 
 def path_problems(scenario: Any, solution: Mapping[str, Any], resolution: float) -> list[str]:
     """Everything wrong with ``solution`` (``segments``: local paths, ``poses``: checked poses)."""
+    if scenario.robot.model == "trailer":
+        from pathcheck_trailer import trailer_problems
+
+        return trailer_problems(scenario, dict(solution), resolution)
     robot = Robot.of(scenario)
     paths = solution["segments"]
     out = [m for k, p in enumerate(paths) for m in motion_problems(robot, p, f"local path {k}")]

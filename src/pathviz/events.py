@@ -243,11 +243,19 @@ class SolutionFound(Event):
     length: float
     cost: float
     raw_length: float
+    # robots with a goal region (the trailer): how far the path's end is from the goal
+    # (position m, heading rad, hitch angle rad)
+    goal_error: tuple[float, ...] | None = None
 
     def to_dict(self) -> dict[str, Any]:
-        return {"type": self.type, "length": self.length, "cost": self.cost,
-                "raw_length": self.raw_length, "segments": [p.to_dict() for p in self.paths],
-                "poses": self.poses.tolist()}
+        out = {"type": self.type, "length": self.length, "cost": self.cost,
+               "raw_length": self.raw_length, "segments": [p.to_dict() for p in self.paths],
+               "poses": self.poses.tolist()}
+        if self.goal_error is not None:
+            out["end"] = self.poses[-1].tolist()
+            out["goal_error"] = dict(zip(("position", "heading", "hitch"), self.goal_error,
+                                         strict=False))
+        return out
 
 
 @dataclass(frozen=True, slots=True)

@@ -50,8 +50,10 @@ def check_applies(cls: type[Planner], model: str) -> None:
     """Refuse (at ``planner``) a planner that plans for some robot models only, not ``model``."""
     models = getattr(cls, "models", None)  # None: every model
     if models is not None and model not in models:
+        why = getattr(cls, "why_not", "")
         raise ScenarioError.at(["planner"], f"{cls.label} plans only for the robot models "
-                               f"{', '.join(models)}, not for {model}")
+                               f"{', '.join(models)}, not for {model}"
+                               + (f": {why}" if why else ""))
 
 
 def _check_pose(space: PlanningSpace, pose: np.ndarray, field_name: str) -> None:
@@ -60,6 +62,9 @@ def _check_pose(space: PlanningSpace, pose: np.ndarray, field_name: str) -> None
         what = ("leaves the bounds" if hit.obstacle == BOUNDS
                 else f"collides with obstacle {hit.obstacle}")
         raise ScenarioError.at([field_name], f"the robot's footprint at the {field_name} {what}")
+    if not space.is_valid(pose):
+        raise ScenarioError.at([field_name], f"the hitch angle of the {field_name} is beyond the "
+                               "trailer's max_hitch_angle")
 
 
 def setup(scenario: Scenario, planner: str = "rrt-connect", params: Mapping[str, Any] | None = None,
@@ -78,8 +83,10 @@ def _setup(scenario: Scenario, planner: str, params: Mapping[str, Any] | None, s
     check_applies(cls, scenario.robot.model)
     values = resolve(cls.params, params)
     model = build_model(scenario.robot)
-    checker = CollisionChecker(scenario.bounds, scenario.obstacles, model.place, model.rho,
-                               cover=model.cover)
+    make = getattr(model, "make_checker", None)  # a model with a checker of its own (trailer)
+    checker = (make(scenario.bounds, scenario.obstacles) if make is not None else
+               CollisionChecker(scenario.bounds, scenario.obstacles, model.place, model.rho,
+                                cover=model.cover))
     rng = np.random.default_rng(seed)
     space = PlanningSpace(model, checker, values["resolution"], rng)
     start = model.normalize(np.array(scenario.start))
@@ -181,14 +188,22 @@ _WARM_SCENE: dict[str, Any] = {
 }
 
 
+_WARM_TRAILER = {"hitch_offset": 0.2, "hitch_length": 0.6, "max_hitch_angle": 1.0,
+                 "footprint": [[-0.2, -0.2], [0.3, -0.2], [0.3, 0.2], [-0.2, 0.2]]}
+
+
 @cache
 def _warm(model: str) -> None:
     if model not in MODELS:
         return
     robot = {**_WARM_SCENE["robot"], "model": model}
-    if model in ("dubins", "reeds_shepp"):
+    scene = dict(_WARM_SCENE)
+    if model in ("dubins", "reeds_shepp", "trailer"):
         robot["turning_radius"] = 1.0
-    scenario = parse_scenario({**_WARM_SCENE, "robot": robot})
+    if model == "trailer":
+        robot["trailer"] = _WARM_TRAILER
+        scene.update(start=[1.5, 1, 0, 0], goal=[9, 9, 0, 0])
+    scenario = parse_scenario({**scene, "robot": robot})
     for name, cls in PLANNERS.items():
         if model in (getattr(cls, "models", None) or (model,)):
             collect(run_setup(_setup(scenario, name, {"max_nodes": 60}, 0, None)))
@@ -207,7 +222,8 @@ def _solution(s: Setup, raw: list) -> SolutionFound:
     # Shortcutting shares the run's budget: it ends on a stop request or when the time is up.
     term = s.term
     return solution_event(s.space, raw, s.planner.p["shortcut"],
-                          stop=lambda: term.cancel.is_set() or term.elapsed() >= term.time_limit_s)
+                          stop=lambda: term.cancel.is_set() or term.elapsed() >= term.time_limit_s,
+                          goal=s.problem.goal)
 
 
 @dataclass(slots=True)

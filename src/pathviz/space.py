@@ -9,7 +9,10 @@ from pathviz.collision import Collision, CollisionChecker
 from pathviz.models.base import RobotModel
 from pathviz.steering.base import LocalPath
 
-__all__ = ["PlanningSpace"]
+__all__ = ["PlanningSpace", "JACKKNIFE"]
+
+JACKKNIFE = -2
+"""Obstacle code of a :class:`Collision` where the trailer's hitch angle passes its limit."""
 
 _BLOCK = 256
 _COARSE = 8
@@ -33,6 +36,8 @@ class PlanningSpace:
         self.bounds = checker.bounds
         self.symmetric = model.symmetric
         self.exact_steering = model.exact_steering
+        # Models with a limit on some state value along a motion (the trailer's jack-knife).
+        self._beyond = getattr(model, "first_beyond", None)
         self.last_motion: NDArray[np.float64] | None = None
         self._block = np.empty((0, model.dim))
         self._next = 0
@@ -57,7 +62,29 @@ class PlanningSpace:
         return self.model.steer(a, b)
 
     def is_valid(self, pose: NDArray) -> bool:
+        if self._beyond is not None and self._beyond(pose[None, :]) is not None:
+            return False
         return bool(self.checker.is_free(pose[None, :])[0])
+
+    def propagate(self, pose: NDArray, length: float) -> LocalPath:
+        """A random control driven ``length`` from ``pose`` (models that cannot steer exactly)."""
+        return self.model.propagate(pose, self.rng, length)
+
+    def connect(self, a: NDArray, b: NDArray, tolerance: float) -> LocalPath | None:
+        """A local path from ``a`` to ``b`` (exact for most models; for the trailer one that
+        arrives within ``tolerance`` of ``b``'s hitch angle, or None)."""
+        connect = getattr(self.model, "connect", None)
+        return self.model.steer(a, b) if connect is None else connect(a, b, tolerance)
+
+    def carry(self, path: LocalPath) -> LocalPath:
+        """``path`` with the model's further state (the trailer's hitch angle, from its start)
+        integrated along it; other models' paths as they are."""
+        carry = getattr(self.model, "carry", None)
+        return path if carry is None else carry(path)  # type: ignore[no-any-return]
+
+    def goal_error(self, pose: NDArray, goal: NDArray) -> tuple[float, ...]:
+        """How far ``pose`` is from ``goal``: position (m), heading (rad) and any further values."""
+        return self.model.goal_error(pose, goal)  # type: ignore[no-any-return,attr-defined]
 
     def check_motion(self, path: LocalPath, free_end: bool = False) -> Collision | None:
         """None when the whole motion is free, else the first collision (index into the samples).
@@ -70,6 +97,16 @@ class PlanningSpace:
         self.last_motion = poses
         first = 0 if free_end else 1
         todo = poses[first : len(poses) - 1 + first]
+        beyond = None if self._beyond is None else self._beyond(todo)
+        if beyond is not None:
+            # The hitch passes its limit there: only the poses before it can collide first.
+            end = beyond + first
+            hit = self._first_hit(poses[:end], todo[:beyond], first) if beyond else None
+            return hit or Collision(end, JACKKNIFE)
+        return self._first_hit(poses, todo, first)
+
+    def _first_hit(self, poses: NDArray[np.float64], todo: NDArray[np.float64],
+                   first: int) -> Collision | None:
         if self.checker.compiled:
             # The compiled check stops at the first colliding pose: that is the index reported,
             # and a colliding motion costs only the poses up to it.

@@ -118,16 +118,20 @@ def test_refuses_robots_it_does_not_plan_for(model: str) -> None:
         setup(example_as("open_holonomic", model), "hybrid-astar")
     assert exc.value.errors[0]["loc"] == ["planner"]
     msg = exc.value.errors[0]["msg"]
-    assert msg == f"Hybrid A* plans only for the robot models dubins, reeds_shepp, not for {model}"
+    assert msg == (f"Hybrid A* plans only for the robot models dubins, reeds_shepp, trailer, not "
+                   f"for {model}: its motion primitives are the arcs of a car with a minimum "
+                   "turning radius")
 
 
 def test_the_planner_lists_say_which_robots_it_plans_for(capsys: Any) -> None:
     assert main(["planners"]) == 0
     block = capsys.readouterr().out.split("\nhybrid-astar: ", 1)[1].split("\n    ", 1)[0]
-    assert block.splitlines()[-1] == "  robot models: dubins, reeds_shepp only"
+    assert block.splitlines()[-1] == ("  robot models: dubins, reeds_shepp, trailer only (its "
+                                      "motion primitives are the arcs of a car with a minimum "
+                                      "turning radius)")
     assert main(["planners", "--json"]) == 0
     doc = {p["name"]: p for p in json.loads(capsys.readouterr().out)}
-    assert doc["hybrid-astar"]["models"] == ["dubins", "reeds_shepp"]
+    assert doc["hybrid-astar"]["models"] == ["dubins", "reeds_shepp", "trailer"]
     assert "models" not in doc["rrt"]  # every robot model
 
 
@@ -135,9 +139,10 @@ def test_the_refusal_reads_in_czech() -> None:
     with pytest.raises(ScenarioError) as exc:
         setup(load_example("open_holonomic"), "hybrid-astar")
     (cs,) = localize(exc.value.errors, "cs")
-    assert cs["type"] == "planner.models"
-    assert cs["msg"] == ("Hybrid A* plánuje jen pro modely robotů dubins, reeds_shepp, "
-                         "ne pro holonomic")
+    assert cs["type"] == "planner.models_why"
+    assert cs["msg"] == ("Hybrid A* plánuje jen pro modely robotů dubins, reeds_shepp, trailer, "
+                         "ne pro holonomic: jeho pohybová primitiva jsou oblouky auta s nejmenším "
+                         "poloměrem otáčení")
 
 
 def test_reference_radius() -> None:

@@ -10,6 +10,7 @@ from pathviz.models.base import RobotModel
 from pathviz.models.car import DubinsCar, ReedsSheppCar
 from pathviz.models.diff_drive import DiffDrive
 from pathviz.models.holonomic import Holonomic
+from pathviz.models.trailer import Trailer
 from pathviz.scenario import RobotSpec, ScenarioError
 
 __all__ = ["RobotModel", "MODELS", "build_model", "MODEL_INFO"]
@@ -19,7 +20,16 @@ MODELS: dict[str, Callable[[RobotSpec], RobotModel]] = {
     "diff_drive": lambda spec: DiffDrive(np.array(spec.footprint)),
     "dubins": lambda spec: DubinsCar(np.array(spec.footprint), spec.turning_radius or 1.0),
     "reeds_shepp": lambda spec: ReedsSheppCar(np.array(spec.footprint), spec.turning_radius or 1.0),
+    "trailer": lambda spec: _trailer(spec),
 }
+
+
+def _trailer(spec: RobotSpec) -> Trailer:
+    t = spec.trailer
+    if t is None:
+        raise ScenarioError.at(["robot", "trailer"], "trailer is required for a trailer robot")
+    return Trailer(np.array(spec.footprint), spec.turning_radius or 1.0, t.hitch_offset,
+                   t.hitch_length, t.max_hitch_angle, np.array(t.footprint))
 
 MODEL_INFO: dict[str, str] = {
     "holonomic": "Translates and rotates freely (a disc or any outline); straight-line motions.",

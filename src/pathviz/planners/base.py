@@ -13,12 +13,20 @@ from numpy.typing import NDArray
 from pathviz.collision import Collision
 from pathviz.events import EdgeRejected, Event, NodeAdded, SolutionFound, TreeId
 from pathviz.params import Param, resolve
+from pathviz.planners.propagation import propagate
 from pathviz.planners.tree import Tree
 from pathviz.problem import Problem, Termination
 from pathviz.space import PlanningSpace
 from pathviz.steering.base import LocalPath
 
-__all__ = ["Planner", "Extend", "COMMON_PARAMS", "RANGE", "Solve"]
+__all__ = ["Planner", "Extend", "COMMON_PARAMS", "RANGE", "Solve", "STEERED_MODELS",
+           "EXACT_ONLY"]
+
+STEERED_MODELS = ("holonomic", "diff_drive", "dubins", "reeds_shepp")
+"""The robot models whose local planner joins any two poses exactly."""
+EXACT_ONLY = ("it joins poses exactly with the local planner, and a trailer's hitch angle "
+              "cannot be steered to a chosen value")
+"""Why a planner that needs exact steering does not plan for the car with a trailer."""
 
 COMMON_PARAMS: tuple[Param, ...] = (
     Param("time_limit", float, 10.0, 0.01, 120.0, "Stop after this long", "s"),
@@ -58,6 +66,14 @@ class Planner(ABC):
     description: ClassVar[str] = ""
     params: ClassVar[tuple[Param, ...]] = COMMON_PARAMS
     multi_query: ClassVar[bool] = False
+    models: ClassVar[tuple[str, ...] | None] = None  # the robot models it plans for (None: all)
+    why_not: ClassVar[str] = ""  # why it does not plan for the others
+    exact_only: ClassVar[bool] = False  # needs exact steering: models and why_not set from it
+
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        super().__init_subclass__(**kwargs)
+        if cls.exact_only:
+            cls.models, cls.why_not = STEERED_MODELS, EXACT_ONLY
 
     def __init__(self, values: Mapping[str, Any] | None = None) -> None:
         self.p = resolve(self.params, values)
@@ -68,9 +84,22 @@ class Planner(ABC):
 
     @classmethod
     def describe(cls) -> dict[str, Any]:
-        return {"name": cls.name, "label": cls.label, "summary": cls.summary,
-                "description": cls.description, "multi_query": cls.multi_query,
-                "params": [p.to_dict() for p in cls.params]}
+        out = {"name": cls.name, "label": cls.label, "summary": cls.summary,
+               "description": cls.description, "multi_query": cls.multi_query,
+               "params": [p.to_dict() for p in cls.params]}
+        if cls.models is not None:
+            out.update(models=list(cls.models), why_not=cls.why_not)
+        return out
+
+    def in_goal(self, space: PlanningSpace, pose: NDArray[np.float64],
+                goal: NDArray[np.float64]) -> bool:
+        """Whether ``pose`` lies in the goal region (never for robots that steer exactly)."""
+        if space.exact_steering:
+            return False
+        p = self.p
+        tol = (p["goal_position_tolerance"], p["goal_heading_tolerance"],
+               p["goal_hitch_tolerance"])
+        return all(e <= t for e, t in zip(space.goal_error(pose, goal), tol, strict=True))
 
     def stop_reason(self, term: Termination) -> str | None:
         self.stop = term.reason(self.iterations, self.nodes)
@@ -86,9 +115,14 @@ class Planner(ABC):
         """Grow ``tree`` from its nearest node towards ``q`` by at most ``range``.
 
         Returns REACHED (with the new node, now at ``q``), ADVANCED (a node part way) or TRAPPED.
+        A robot that cannot steer exactly grows by the best of a few random controls
+        (:func:`~pathviz.planners.propagation.propagate`): never REACHED.
         """
         if near is None:
             near, _ = tree.nearest(q)
+        if not space.exact_steering:
+            new = yield from propagate(self, space, tree, near, q)
+            return (Extend.TRAPPED, -1) if new < 0 else (Extend.ADVANCED, new)
         path = self.steer_from(space, tree, near, q)
         if path is None:
             return Extend.TRAPPED, -1
@@ -125,7 +159,9 @@ def shortcut(space: PlanningSpace, paths: list[LocalPath], max_tries: int = 300,
 
     At most ``max_tries`` candidate motions are checked, and none once ``stop()`` is true.
     """
-    if len(paths) < 2:
+    if len(paths) < 2 or not space.exact_steering:
+        # A shorter car path changes the hitch angle along all that follows it: the trailer's
+        # paths are kept as found.
         return paths
     points = [paths[0].start] + [p.end for p in paths]
     costs = np.concatenate(([0.0], np.cumsum([p.cost for p in paths])))
@@ -149,14 +185,19 @@ def shortcut(space: PlanningSpace, paths: list[LocalPath], max_tries: int = 300,
 
 
 def solution_event(space: PlanningSpace, raw: list[LocalPath], do_shortcut: bool,
-                   stop: Callable[[], bool] = lambda: False) -> SolutionFound:
+                   stop: Callable[[], bool] = lambda: False,
+                   goal: NDArray[np.float64] | None = None) -> SolutionFound:
+    """The solution event of the raw path (shortcut if asked); ``goal`` for robots with a goal
+    region, whose distance from the path's end is reported."""
     raw_len = float(sum(p.length for p in raw))
     paths = shortcut(space, raw, stop=stop) if do_shortcut else raw
     poses = [space.sample_path(p) for p in paths]
     sampled = (np.concatenate([poses[0]] + [s[1:] for s in poses[1:]]) if poses
                else np.empty((0, 3)))
+    error = (None if space.exact_steering or goal is None or not len(sampled)
+             else tuple(float(e) for e in space.goal_error(sampled[-1], goal)))
     return SolutionFound(tuple(paths), sampled, float(sum(p.length for p in paths)),
-                         float(sum(p.cost for p in paths)), raw_len)
+                         float(sum(p.cost for p in paths)), raw_len, error)
 
 
 def add_root(tree: Tree) -> NodeAdded:

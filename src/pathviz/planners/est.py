@@ -15,6 +15,7 @@ import numpy as np
 from pathviz.events import NodeExpanded, SampleDrawn, TreeId, TreesConnected
 from pathviz.params import Param
 from pathviz.planners.base import COMMON_PARAMS, RANGE, Extend, Planner, Solve, add_root, tree_for
+from pathviz.planners.propagation import GOAL_TOLERANCE, arrives, bridge, to_goal
 from pathviz.planners.tree import Tree, join
 from pathviz.problem import Problem, Termination
 from pathviz.space import PlanningSpace
@@ -55,7 +56,7 @@ class EST(Planner):
               Param("density_radius", float, 3.0, 0.01, 1000.0,
                     "Nodes closer than this count towards a node's density", "m"),
               Param("bidirectional", bool, True, None, None, "Grow a second tree from the goal"),
-              *COMMON_PARAMS)
+              *GOAL_TOLERANCE, *COMMON_PARAMS)
 
     def solve(self, space: PlanningSpace, problem: Problem, term: Termination) -> Solve:
         trees = [tree_for(space, problem.start, TreeId.START)]
@@ -87,6 +88,8 @@ class EST(Planner):
               problem: Problem) -> Solve:
         """Try to connect node ``new`` of ``trees[k]`` to the goal (one tree) or the other tree."""
         t = trees[k]
+        if len(trees) == 1 and not space.exact_steering:
+            return (yield from to_goal(self, space, t, new, problem.goal))
         if len(trees) == 1:
             other_pose, target = problem.goal, -1
         else:
@@ -97,6 +100,9 @@ class EST(Planner):
         path = space.steer(q_new, other_pose) if t.forward else space.steer(other_pose, q_new)
         if path is None or path.cost > self.p["range"]:
             return None
+        if not space.exact_steering and not arrives(self, path, q_new if not t.forward
+                                                    else other_pose):
+            return None
         hit = space.check_motion(path)
         if hit is not None:
             yield self.rejected(space, t, new, path, hit, b=None if target < 0 else target)
@@ -106,6 +112,11 @@ class EST(Planner):
             return t.paths_from_root(new) + [path]
         s, g = (t, trees[1 - k]) if t.forward else (trees[1 - k], t)
         si, gi = (new, target) if t.forward else (target, new)
-        yield TreesConnected(si, gi, path)
-        return join(s, si, g, gi, path)
+        if space.exact_steering:
+            yield TreesConnected(si, gi, path)
+            return join(s, si, g, gi, path)
+        joined = bridge(self, space, s, si, g, gi, path, problem.goal)
+        if joined is not None:
+            yield TreesConnected(si, gi, path)
+        return joined
 

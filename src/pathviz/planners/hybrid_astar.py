@@ -23,8 +23,14 @@ already driven: 0 at the start, 1 at the goal), ``rejected`` for each colliding 
 analytic path, and the free analytic path as the last ``node`` (at the goal). The search is
 deterministic: it draws no random numbers, so every seed gives the same run.
 
-A car pulling a trailer would add the hitch angle to the pose and a hitch bin to the lattice key
-(:meth:`HybridAStar.key`), and propagate its primitives (:meth:`HybridAStar.primitive`).
+For the car with a trailer the lattice adds cells of ``hitch_cell`` radians of hitch angle
+(:meth:`HybridAStar.key`), and each primitive carries the trailer along (``space.carry``: the
+hitch angle integrated in closed form); a primitive is valid only if both bodies are free and
+the hitch stays within its limit all along. The heuristic is the same (the car's length still to
+drive bounds the whole robot's). The analytic expansion is the Reeds-Shepp path with the trailer
+simulated along it (``space.connect``: shot over the turning radius until the trailer arrives
+within ``goal_hitch_tolerance`` of the goal's hitch angle), accepted if it is valid; a popped
+node inside the goal region (position, heading and hitch tolerances) also ends the search there.
 """
 
 from __future__ import annotations
@@ -32,7 +38,7 @@ from __future__ import annotations
 import heapq
 import math
 from collections.abc import Generator
-from typing import Any, ClassVar
+from typing import ClassVar
 
 import numpy as np
 from numpy.typing import NDArray
@@ -41,6 +47,7 @@ from pathviz.events import Event, NodeAdded, NodeExpanded, TreeId
 from pathviz.params import Param
 from pathviz.planners.base import COMMON_PARAMS, Planner, Solve, add_root, tree_for
 from pathviz.planners.hybrid_heuristic import DistanceGrid, reference_radius
+from pathviz.planners.propagation import GOAL_TOLERANCE
 from pathviz.planners.tree import Tree
 from pathviz.problem import Problem, Termination
 from pathviz.space import PlanningSpace
@@ -49,7 +56,7 @@ from pathviz.steering.base import Kind, LocalPath, Segment, arc, straight
 __all__ = ["HybridAStar"]
 
 _NEAR = 3.0  # turning radii: closer than this, every expansion tries the analytic path
-Key = tuple[int, int, int]
+Key = tuple[int, ...]
 
 
 class HybridAStar(Planner):
@@ -57,7 +64,8 @@ class HybridAStar(Planner):
     label = "Hybrid A*"
     summary = ("A* over a grid of positions and headings, expanded by steering arcs the car can "
                "drive and finished by the exact Dubins or Reeds-Shepp path to the goal.")
-    models: ClassVar[tuple[str, ...]] = ("dubins", "reeds_shepp")  # the robots it plans for
+    models: ClassVar[tuple[str, ...] | None] = ("dubins", "reeds_shepp", "trailer")
+    why_not = "its motion primitives are the arcs of a car with a minimum turning radius"
     not_a_proof = ("a lattice search that finds no path has not shown that none exists (smaller "
                    "cells, a shorter step or more steering values may find one)")
     params = (
@@ -73,7 +81,9 @@ class HybridAStar(Planner):
               "Added cost of each change between forward and reverse", "m"),
         Param("analytic_every", int, 5, 1, 100_000,
               "Try the exact Dubins or Reeds-Shepp path to the goal every this many expansions"),
-        *COMMON_PARAMS)
+        Param("hitch_cell", float, 0.5, 0.01, 3.2,
+              "Car with a trailer: width of the lattice's hitch-angle cells", "rad"),
+        *GOAL_TOLERANCE, *COMMON_PARAMS)
 
     def solve(self, space: PlanningSpace, problem: Problem, term: Termination) -> Solve:
         self._prepare(space, problem)
@@ -95,6 +105,8 @@ class HybridAStar(Planner):
             closed.add(key)
             self.iterations += 1
             yield NodeExpanded(tree.id, node, self.g[node] / f if f > 0 else 1.0)
+            if self.in_goal(space, tree.pose(node), problem.goal):
+                return tree.paths_from_root(node)
             if self._analytic_due(f - self.g[node]):
                 done = yield from self._analytic(space, tree, node, problem.goal)
                 if done is not None:
@@ -105,10 +117,6 @@ class HybridAStar(Planner):
                     heapq.heappush(heap, new)
         self.stop = "every lattice cell the car can reach was expanded"
         return None
-
-    @classmethod
-    def describe(cls) -> dict[str, Any]:
-        return {**super().describe(), "models": list(cls.models)}
 
     # -- set-up -----------------------------------------------------------------------------
     def _prepare(self, space: PlanningSpace, problem: Problem) -> None:
@@ -135,7 +143,8 @@ class HybridAStar(Planner):
         """The lattice cell of ``pose``."""
         c, bins = self.p["cell_size"], self.p["heading_bins"]
         t = int((pose[2] + math.pi) / (2 * math.pi) * bins) % bins
-        return (int((pose[0] - self.origin[0]) // c), int((pose[1] - self.origin[1]) // c), t)
+        cell = (int((pose[0] - self.origin[0]) // c), int((pose[1] - self.origin[1]) // c), t)
+        return cell if len(pose) < 4 else (*cell, math.floor(pose[3] / self.p["hitch_cell"]))
 
     def heuristic(self, space: PlanningSpace, pose: NDArray[np.float64]) -> float:
         """A lower bound on the length from ``pose`` to the goal (inf: the goal is out of reach)."""
@@ -163,7 +172,9 @@ class HybridAStar(Planner):
                 closed: set[Key]) -> Generator[Event, None, tuple[float, int] | None]:
         """Drive ``seg`` from ``node``; the new open-set entry (f, id), or None."""
         pose = tree.pose(node)
-        end = self.primitive(pose, seg)
+        path = space.carry(LocalPath(pose.copy(), self.primitive(pose, seg), (seg,),
+                                     radius=self.r, word=seg.kind.value))
+        end = path.end
         key = self.key(end)
         if key in closed:
             return None
@@ -175,7 +186,6 @@ class HybridAStar(Planner):
         h = self.heuristic(space, end)
         if not math.isfinite(h):
             return None
-        path = LocalPath(pose.copy(), end, (seg,), radius=self.r, word=seg.kind.value)
         hit = space.check_motion(path)
         if hit is not None:
             yield self.rejected(space, tree, node, path, hit)
@@ -199,15 +209,17 @@ class HybridAStar(Planner):
     def _analytic(self, space: PlanningSpace, tree: Tree, node: int, goal: NDArray[np.float64]
                   ) -> Generator[Event, None, list[LocalPath] | None]:
         """The exact path from ``node`` to the goal, if it is free: the whole path then."""
-        path = space.steer(tree.pose(node), goal)
-        if path is None:
+        path = (space.steer(tree.pose(node), goal) if space.exact_steering else
+                space.connect(tree.pose(node), goal, self.p["goal_hitch_tolerance"]))
+        if path is None or not (space.exact_steering or self.in_goal(space, path.end, goal)):
             return None
         hit = space.check_motion(path)
         if hit is not None:
             yield self.rejected(space, tree, node, path, hit)
             return None
-        new = tree.add(goal, node, path)
+        end = goal if space.exact_steering else path.end  # the trailer: its arrival angle
+        new = tree.add(end, node, path)
         self.nodes += 1
         self.edges += 1
-        yield NodeAdded(tree.id, new, goal, node, path)
+        yield NodeAdded(tree.id, new, end, node, path)
         return tree.paths_from_root(new)

@@ -84,6 +84,7 @@ class _Grid:
 class KPIECE(Planner):
     name = "kpiece"
     label = "KPIECE"
+    exact_only = True
     summary = ("Grows a tree from grid cells over the robot's position, preferring frontier cells "
                "that are little explored: good in narrow, twisting corridors.")
     description = (

@@ -69,6 +69,7 @@ class Roadmap:
 class PRM(Planner):
     name = "prm"
     label = "PRM"
+    exact_only = True
     summary = "Roadmap of random free poses, each joined to its k nearest; A* from start to goal."
     multi_query = True
     params = (Param("samples", int, 25, 2, 100_000,

@@ -9,6 +9,8 @@ from __future__ import annotations
 from pathviz.events import SampleDrawn, TreeId
 from pathviz.params import Param
 from pathviz.planners.base import COMMON_PARAMS, RANGE, Extend, Planner, Solve, add_root, tree_for
+from pathviz.planners.propagation import GOAL_TOLERANCE
+from pathviz.planners.propagation import to_goal as into_goal
 from pathviz.problem import Problem, Termination
 from pathviz.space import PlanningSpace
 
@@ -21,7 +23,7 @@ class RRT(Planner):
     summary = "One tree from the start; each step extends the nearest node towards a random sample."
     params = (RANGE, Param("goal_bias", float, 0.05, 0.0, 1.0,
                            "Probability of extending towards the goal instead of a sample"),
-              *COMMON_PARAMS)
+              *GOAL_TOLERANCE, *COMMON_PARAMS)
 
     def solve(self, space: PlanningSpace, problem: Problem, term: Termination) -> Solve:
         tree = tree_for(space, problem.start, TreeId.START)
@@ -35,6 +37,13 @@ class RRT(Planner):
             if not to_goal:
                 yield SampleDrawn(self.iterations, q)
             result, new = yield from self.extend(space, tree, q)
+            if not space.exact_steering:
+                # the trailer: each new node tries the goal region (module propagation)
+                done = None if result is Extend.TRAPPED else (
+                    yield from into_goal(self, space, tree, new, problem.goal))
+                if done is not None:
+                    return done
+                continue
             if result is Extend.TRAPPED or to_goal:
                 if result is Extend.REACHED and to_goal:
                     return tree.paths_from_root(new)

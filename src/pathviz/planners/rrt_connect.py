@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from pathviz.events import SampleDrawn, TreeId, TreesConnected
 from pathviz.planners.base import COMMON_PARAMS, RANGE, Extend, Planner, Solve, add_root, tree_for
+from pathviz.planners.propagation import GOAL_TOLERANCE, arrives, bridge
 from pathviz.planners.tree import Tree, join
 from pathviz.problem import Problem, Termination
 from pathviz.space import PlanningSpace
@@ -20,9 +21,10 @@ class RRTConnect(Planner):
     name = "rrt-connect"
     label = "RRT-Connect"
     summary = "Two trees, from start and goal; one extends, the other tries to connect to it; swap."
-    params = (RANGE, *COMMON_PARAMS)
+    params = (RANGE, *GOAL_TOLERANCE, *COMMON_PARAMS)
 
     def solve(self, space: PlanningSpace, problem: Problem, term: Termination) -> Solve:
+        self.goal = problem.goal
         a = tree_for(space, problem.start, TreeId.START)
         b = tree_for(space, problem.goal, TreeId.GOAL)
         self.nodes = 2
@@ -47,7 +49,9 @@ class RRTConnect(Planner):
         while self.stop_reason(term) is None:
             near, _ = tree.nearest(q)
             path = self.steer_from(space, tree, near, q)
-            if path is not None and path.cost <= self.p["range"]:
+            exact = space.exact_steering
+            if (path is not None and path.cost <= self.p["range"]
+                    and (exact or arrives(self, path, q if tree.forward else tree.pose(near)))):
                 hit = space.check_motion(path)
                 if hit is not None:
                     yield self.rejected(space, tree, near, path, hit, b=target)
@@ -55,9 +59,12 @@ class RRTConnect(Planner):
                 self.edges += 1
                 s, g = (tree, other) if tree.forward else (other, tree)
                 si, gi = (near, target) if tree.forward else (target, near)
-                yield TreesConnected(si, gi, path)
-                return join(s, si, g, gi, path)
+                joined = join(s, si, g, gi, path) if exact else bridge(
+                    self, space, s, si, g, gi, path, self.goal)
+                if joined is not None:
+                    yield TreesConnected(si, gi, path)
+                return joined
             result, _ = yield from self.extend(space, tree, q, near=near)
-            if result is not Extend.ADVANCED:
-                return None
+            if result is not Extend.ADVANCED or not exact:
+                return None  # a propagated step is one random control: one per connect
         return None

@@ -41,6 +41,7 @@ _EPS = 1e-9  # a cost must fall by more than this to count as cheaper
 class RRTStar(Planner):
     name = "rrt-star"
     label = "RRT*"
+    exact_only = True
     summary = ("RRT that gives each new node its cheapest neighbour as parent and rewires the "
                "neighbours through it: the path keeps getting shorter (asymptotically optimal).")
     description = (

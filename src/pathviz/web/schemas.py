@@ -97,6 +97,11 @@ class Solution(BaseModel):
     length: float
     cost: float
     raw_length: float = Field(description="Length before shortcutting")
+    end: list[float] | None = Field(default=None, description="Car with a trailer: the pose the "
+                                    "path ends at (in the goal region)")
+    goal_error: dict[str, float] | None = Field(
+        default=None, description="Car with a trailer: how far the end is from the goal "
+        "(position m, heading rad, hitch rad)")
 
 
 class PlanResponse(BaseModel):
@@ -194,6 +199,8 @@ class PlannerInfo(BaseModel):
     multi_query: bool = False
     models: list[str] | None = Field(default=None, description="The robot models it plans "
                                      "for; absent: every model")
+    why_not: str | None = Field(default=None, description="With models: why it does not plan "
+                                "for the others")
     params: list[ParamInfo]
 
     @model_serializer(mode="wrap")
@@ -201,6 +208,7 @@ class PlannerInfo(BaseModel):
         out: dict[str, Any] = handler(self)
         if out.get("models") is None:
             out.pop("models", None)  # plans for every robot model
+            out.pop("why_not", None)
         return out
 
 

@@ -85,7 +85,12 @@ ERRORS: dict[str, str] = {
     "example.unknown": "no bundled example named {name}",
     "example.not_found": "no example named {name}",
     "planner.unknown": "unknown planner {name} (known: {known})",
+    "planner.models_why": "{planner} plans only for the robot models {models}, not for {model}: "
+                          "{reason}",
     "planner.models": "{planner} plans only for the robot models {models}, not for {model}",
+    "planner.exact_only": "it joins poses exactly with the local planner, and a trailer's hitch "
+                          "angle cannot be steered to a chosen value",
+    "planner.car_arcs": "its motion primitives are the arcs of a car with a minimum turning radius",
     "param.unknown": "unknown parameter (known: {known})",
     # the lessons' endpoints
     "curves.radius": "no path reaches the goal at radius {radius}: too small or too large against "

@@ -68,7 +68,12 @@ ERRORS: dict[str, str] = {
     "example.unknown": "přiložený příklad {name} neexistuje",
     "example.not_found": "příklad {name} neexistuje",
     "planner.unknown": "neznámý plánovač {name} (známé: {known})",
+    "planner.models_why": "{planner} plánuje jen pro modely robotů {models}, ne pro {model}: "
+                          "{reason}",
     "planner.models": "{planner} plánuje jen pro modely robotů {models}, ne pro {model}",
+    "planner.exact_only": "konfigurace spojuje lokálním plánovačem přesně, a úhel závěsu přívěsu "
+                          "na zvolenou hodnotu řídit nelze",
+    "planner.car_arcs": "jeho pohybová primitiva jsou oblouky auta s nejmenším poloměrem otáčení",
     "param.unknown": "neznámý parametr (známé: {known})",
     "curves.radius": "při poloměru {radius} do cíle žádná cesta nevede: poloměr je vůči "
                      "souřadnicím konfigurací příliš malý, nebo příliš velký",

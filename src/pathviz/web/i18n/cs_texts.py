@@ -11,6 +11,7 @@ from pathviz.web.i18n.cs_graph_planners import GRAPH_PARAM_LABELS, GRAPH_PLANNER
 from pathviz.web.i18n.cs_planners import PARAM_LABELS as _LABELS
 from pathviz.web.i18n.cs_planners import PLANNER_TEXTS
 from pathviz.web.i18n.cs_quadtree_voronoi import QV_PARAM_LABELS, QV_TEXTS
+from pathviz.web.i18n.cs_trailer import TRAILER_PARAM_LABELS, TRAILER_TEXTS
 
 __all__ = ["TEXTS", "PARAM_LABELS"]
 
@@ -41,5 +42,7 @@ _SCENES: dict[str, str] = {
         "nezalomila.",
 }
 
-TEXTS: dict[str, str] = {**_SCENES, **PLANNER_TEXTS, **GRAPH_PLANNER_TEXTS, **QV_TEXTS}
-PARAM_LABELS: dict[str, str] = {**_LABELS, **GRAPH_PARAM_LABELS, **QV_PARAM_LABELS}
+TEXTS: dict[str, str] = {**_SCENES, **PLANNER_TEXTS, **GRAPH_PLANNER_TEXTS, **QV_TEXTS,
+                         **TRAILER_TEXTS}
+PARAM_LABELS: dict[str, str] = {**_LABELS, **GRAPH_PARAM_LABELS, **QV_PARAM_LABELS,
+                                **TRAILER_PARAM_LABELS}

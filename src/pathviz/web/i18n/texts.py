@@ -25,6 +25,7 @@ def planners(infos: list[PlannerInfo], lang: str) -> list[PlannerInfo]:
     return [p.model_copy(update={
         "summary": text(p.summary, lang),
         "description": text(p.description, lang),
+        "why_not": text(p.why_not, lang) if p.why_not else p.why_not,
         "params": [q.model_copy(update={"description": text(q.description, lang),
                                         "label": cs_texts.PARAM_LABELS.get(q.name, q.label)})
                    for q in p.params]}) for p in infos]
