@@ -300,6 +300,12 @@ async function boot() {
       return (app.state.run?.items ?? []).filter((it) => it.kind === "edge")
         .map((it) => ({ tree: it.tree, start: it.path.start, end: it.path.end }));
     },
+    /** The cells the layer draws, by state (a quadtree's split cells are not drawn). */
+    get cellItems() {
+      const out = { free: 0, full: 0, mixed: 0 };
+      for (const it of app.state.run?.items ?? []) if (it.kind === "cell") out[it.state]++;
+      return out;
+    },
     get scenarioId() { return app.state.scenarioId; },
     get shareUrl() { return app.state.share?.url ?? null; },
     get camera() { return { ...app.camera }; },

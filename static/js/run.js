@@ -68,6 +68,7 @@ export class Run {
     this.flashes = [];
     this.expand = null;
     this.search = new SearchState(); // cells, frontier and closed set (cells.js)
+    this.heldCell = null; // a mixed quadtree cell, drawn only if no quarter of it follows
     this.connected = null;
     this.solution = null;
     this.finished = null;
@@ -101,6 +102,7 @@ export class Run {
 
   apply(ev, now) {
     const c = this.counts;
+    if (this.heldCell && ev.type !== "cell") this.cell(null);
     switch (ev.type) {
       case "sample":
         c.samples++;
@@ -143,7 +145,7 @@ export class Run {
         break;
       case "cell":
         this.search.see(ev);
-        this.items.push(cellItem(ev));
+        this.cell(ev);
         break;
       case "frontier":
         this.search.see(ev);
@@ -170,6 +172,18 @@ export class Run {
     }
     this.lastEvent = ev;
     this.status = describe(ev, { iteration: this.iteration });
+  }
+
+  /** Draw the cells that are leaves. A quadtree sends a cell it splits (mixed) just before its
+   * first quarter (docs/protocol.md): a mixed cell is held until the next event shows whether it
+   * was split (then only its quarters are drawn) or is a leaf. `ev` null: the cells are over. */
+  cell(ev) {
+    const held = this.heldCell;
+    this.heldCell = null;
+    if (held && !(ev && (ev.depth ?? 0) > (held.depth ?? 0))) this.items.push(cellItem(held));
+    if (!ev) return;
+    if (ev.state === "mixed" && ev.depth !== null && ev.depth !== undefined) this.heldCell = ev;
+    else this.items.push(cellItem(ev));
   }
 
   /** A node's edge replaced by the one from its new parent; it flashes with the old one. */
