@@ -8,6 +8,17 @@ from typing import Any
 
 from .conftest import VIEWPORT, Applet
 
+TOUR_DONE = "localStorage.setItem('pathviz.tour.v1', 'done');"  # no guided start in the way
+
+
+def finish_run(page: Applet, timeout: float = 60_000) -> list[dict[str, Any]]:
+    """Run at full speed until the run is over and its layer drawn; the run's events."""
+    page.set_speed(None)
+    page.command("run")
+    page.wait("p.mode === 'done' && p.layerComplete", timeout=timeout)
+    events: list[dict[str, Any]] = page.get("events")
+    return events
+
 
 def module_applet(chromium: Any, live_server: str, init_script: str = "") -> Iterator[Applet]:
     ctx = chromium.new_context(viewport=VIEWPORT, accept_downloads=True)

@@ -10,22 +10,19 @@ from typing import Any
 import pytest
 
 from .conftest import Applet
-from .pages import module_applet
+from .pages import TOUR_DONE, finish_run, module_applet
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(120)]
 
 
 @pytest.fixture(scope="module")
 def page(chromium: Any, live_server: str) -> Iterator[Applet]:
-    yield from module_applet(chromium, live_server,
-                             "localStorage.setItem('pathviz.tour.v1', 'done');")
+    yield from module_applet(chromium, live_server, TOUR_DONE)
 
 
-def run_to_end(page: Applet) -> list[dict[str, Any]]:
-    page.set_speed(None)
-    page.command("run")
-    page.wait("p.mode === 'done' && p.layerComplete", timeout=60_000)
-    return page.get("events")
+def set_param(page: Applet, name: str, value: int) -> None:
+    page.set_param(name, value)
+    page.wait(f"p.settings.params.{name} === {value}")
 
 
 def leaves(events: list[dict[str, Any]], depth: int) -> dict[str, int]:
@@ -40,9 +37,8 @@ def leaves(events: list[dict[str, Any]], depth: int) -> dict[str, int]:
 def test_quadtree_draws_its_leaves_graph_and_search_on_an_example(page: Applet) -> None:
     page.open_example("maze_holonomic")
     page.choose_planner("quadtree")
-    page.set_param("depth", 5)
-    page.wait("p.settings.params.depth === 5")
-    events = run_to_end(page)
+    set_param(page, "depth", 5)
+    events = finish_run(page)
     assert page.get("solved"), page.get("statusText")
     drawn = page.get("cellItems")
     assert drawn == leaves(events, 5) and drawn["free"] > 0 and drawn["full"] > 0
@@ -56,9 +52,8 @@ def test_quadtree_draws_its_leaves_graph_and_search_on_an_example(page: Applet) 
 def test_voronoi_draws_the_diagram_and_the_retraction_on_an_example(page: Applet) -> None:
     page.open_example("maze_holonomic")
     page.choose_planner("voronoi")
-    page.set_param("spacing", 1)  # fewer diagram vertices: a shorter run to watch
-    page.wait("p.settings.params.spacing === 1")
-    events = run_to_end(page)
+    set_param(page, "spacing", 1)  # fewer diagram vertices: a shorter run to watch
+    events = finish_run(page)
     assert page.get("solved"), page.get("statusText")
     joins = [e for e in events if e["type"] == "node" and e["tree"] in (0, 1) and e["path"]]
     assert len(joins) == 2
@@ -76,21 +71,18 @@ def test_a_drawn_gap_opens_at_depth_6_and_voronoi_goes_through_it(page: Applet) 
     page.drag_world((16.2, 9), (29.8, 11))
     page.wait("p.obstacleCount === 2")
     page.choose_planner("quadtree")
-    page.set_param("depth", 5)
-    page.wait("p.settings.params.depth === 5")
-    finished = run_to_end(page)[-1]
+    set_param(page, "depth", 5)
+    finished = finish_run(page)[-1]
     assert finished["status"] == "no_path" and "no path at depth 5" in finished["reason"]
     assert "a deeper tree may open a passage" in finished["reason"]
     page.screenshot("combinatorial-drawn-quadtree-depth5")
-    page.set_param("depth", 6)
-    page.wait("p.settings.params.depth === 6")
-    run_to_end(page)
+    set_param(page, "depth", 6)
+    finish_run(page)
     assert page.get("solved"), page.get("statusText")
     page.screenshot("combinatorial-drawn-quadtree-depth6")
     page.choose_planner("voronoi")
-    page.set_param("spacing", 0)
-    page.wait("p.settings.params.spacing === 0")
-    run_to_end(page)
+    set_param(page, "spacing", 0)
+    finish_run(page)
     assert page.get("solved"), page.get("statusText")
     page.screenshot("combinatorial-drawn-voronoi")
     page.choose_planner("rrt-connect")  # the page is shared: leave it on a planner for any robot
