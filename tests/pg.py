@@ -63,18 +63,24 @@ class PostgresServer:
             raise RuntimeError(f"{' '.join(cmd)} failed: {done.stderr}{done.stdout}{log}")
 
     def start(self) -> PostgresServer:
-        self._run(str(self.bin_dir / "initdb"), "-D", str(self.data), "-A", "trust", "-U",
-                  self.user, "-E", "UTF8", "--no-sync", "--no-instructions")
+        """Make the cluster if it is not there yet, and start it."""
+        if not self.data.exists():
+            self._run(str(self.bin_dir / "initdb"), "-D", str(self.data), "-A", "trust", "-U",
+                      self.user, "-E", "UTF8", "--no-sync", "--no-instructions")
         opts = (f"-p {self.port} -c listen_addresses=127.0.0.1 -k {self.root} -c fsync=off "
                 "-c synchronous_commit=off -c full_page_writes=off -c max_connections=200")
         self._run(str(self.bin_dir / "pg_ctl"), "-D", str(self.data), "-l", str(self.log),
                   "-o", opts, "-w", "-t", "60", "start")
         return self
 
+    def halt(self, mode: str = "fast") -> None:
+        """Stop the server (its clients' connections drop); ``start`` runs it again. ``fast``
+        keeps every commit (commits are not flushed at once here); ``immediate`` need not."""
+        self._run(str(self.bin_dir / "pg_ctl"), "-D", str(self.data), "-m", mode, "-w", "stop")
+
     def stop(self) -> None:
         try:
-            self._run(str(self.bin_dir / "pg_ctl"), "-D", str(self.data), "-m", "immediate",
-                      "-w", "stop")
+            self.halt("immediate")
         finally:
             shutil.rmtree(self.root, ignore_errors=True)
 

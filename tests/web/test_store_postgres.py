@@ -100,3 +100,28 @@ def test_a_database_url_must_be_postgresql():
 
     with pytest.raises(ValidationError, match="postgresql://"):
         Settings(database_url="mysql://db/pathviz")
+
+
+def test_while_the_database_is_down_requests_fail_in_bounded_time_then_it_recovers(postgres):
+    """The tests' server stopped and started again under a store that stays open."""
+    store = ScenarioStore(postgres.url("outage"), timeout_s=1)
+    try:
+        sid = store.save({"kept": True})
+        postgres.halt()
+        try:
+            for _ in range(2):
+                started = time.monotonic()
+                with pytest.raises(psycopg.OperationalError):  # psycopg_pool's PoolTimeout too
+                    store.load(sid)
+                assert time.monotonic() - started < 4
+        finally:
+            postgres.start()
+        deadline = time.monotonic() + 20
+        while True:  # the pool reconnects by itself, after a back-off of a second or more
+            try:
+                assert store.load(sid) == {"kept": True}
+                break
+            except psycopg.OperationalError:
+                assert time.monotonic() < deadline, "the store did not reconnect"
+    finally:
+        store.close()
