@@ -6,17 +6,19 @@ events go back over the pipe, at most ``depth`` chunks ahead of what the server 
 ``credit`` per chunk taken), so a slow client slows its planner here as it would in-process.
 The collision set-ups of the runs a worker served stay in its own set-up cache.
 
-Messages from the server: ``("plan", rid, spec)``, ``("call", rid, fn, args, kwargs)``,
-``("credit", rid)``, ``("cancel", rid)``, ``("stop", rid, reason)``, ``("abandon", rid)``, and
-``None`` to end. To the server: ``("ready", pid)``, ``("item", rid, Started | Chunk)``,
-``("failed", rid, status, errors)``, ``("done", rid, value)``, ``("ended", rid)`` once a plan's
-thread has ended, and ``("load", waiting)`` when the number of runs waiting for a turn changes.
+Messages from the server come in lists (all that were waiting at once): ``("plan", rid,
+spec)``, ``("call", rid, fn, args, kwargs)``, ``("credit", rid)``, ``("cancel", rid)``,
+``("stop", rid, reason)``, ``("abandon", rid)``; ``None`` ends. To the server, one at a time:
+``("ready", pid)``, ``("item", rid, Started | Chunk)``, ``("failed", rid, status, errors)``,
+``("done", rid, value)``, ``("ended", rid)`` once a plan's thread has ended, and
+``("load", waiting)`` when the number of runs waiting for a turn changes.
 """
 
 from __future__ import annotations
 
 import logging
 import os
+import signal
 import threading
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -118,6 +120,20 @@ def _control(runs: dict[int, Any], msg: tuple[Any, ...]) -> None:
         term.cancel.set()
 
 
+def _take(msg: tuple[Any, ...], runs: dict[int, Any], gate: ComputeGate,
+          outbox: _Outbox) -> None:
+    if msg[0] == "plan":
+        feed = _Feed(**msg[2], gate=gate, rid=msg[1], outbox=outbox, runs=runs)
+        runs[msg[1]] = feed
+        feed.start()
+    elif msg[0] == "call":
+        runs[msg[1]] = term = Termination()
+        threading.Thread(target=_call, args=(*msg[1:], term, gate, outbox, runs),
+                         daemon=True, name=f"pathviz-call-{msg[1]}").start()
+    else:
+        _control(runs, msg)
+
+
 def _warm_up() -> None:
     """Load the planners' kernels while the first runs may already come (a run's own robot
     model is warmed before its clock starts in any case: :func:`pathviz.run.setup`)."""
@@ -129,6 +145,7 @@ def _warm_up() -> None:
 
 def main(conn: Connection, slots: int = 1) -> None:
     """The worker's loop: read the server's messages until ``None`` or the pipe closes."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl+C stops the server, which stops us
     gate = ComputeGate(slots)
     outbox = _Outbox(conn)
     runs: dict[int, Any] = {}
@@ -142,21 +159,13 @@ def main(conn: Connection, slots: int = 1) -> None:
         try:
             if not conn.poll(0.25):
                 continue
-            msg = conn.recv()
+            batch = conn.recv()
         except (EOFError, OSError):
             break
-        if msg is None:
+        if batch is None:
             break
-        if msg[0] == "plan":
-            feed = _Feed(**msg[2], gate=gate, rid=msg[1], outbox=outbox, runs=runs)
-            runs[msg[1]] = feed
-            feed.start()
-        elif msg[0] == "call":
-            runs[msg[1]] = term = Termination()
-            threading.Thread(target=_call, args=(*msg[1:], term, gate, outbox, runs),
-                             daemon=True, name=f"pathviz-call-{msg[1]}").start()
-        else:
-            _control(runs, msg)
+        for msg in batch:
+            _take(msg, runs, gate, outbox)
     for run in list(runs.values()):  # the server is gone: stop everything
         (run if isinstance(run, Termination) else run.term).cancel.set()
     for thread in threading.enumerate():

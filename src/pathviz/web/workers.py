@@ -24,6 +24,7 @@ __all__ = ["WorkerPool", "WorkerLost", "Sink"]
 
 log = logging.getLogger(__name__)
 _RESTART_S = 1.0
+_BATCH = 256  # messages at most in one crossing of the loop or the pipe
 
 
 class WorkerLost(InputError):
@@ -64,26 +65,38 @@ class _Worker:
         self._outbox.put(msg)
 
     def _send_all(self) -> None:
-        while (msg := self._outbox.get()) is not None:
+        """Send what is queued, as lists of the messages waiting at once (one write for the
+        credits of many runs), then ``None``."""
+        while True:
+            batch = [self._outbox.get()]
+            while batch[-1] is not None and len(batch) < _BATCH and not self._outbox.empty():
+                batch.append(self._outbox.get())
+            end = batch[-1] is None
             try:
-                self.conn.send(msg)
+                self.conn.send(batch[:-1] if end else batch)
+                if end:
+                    self.conn.send(None)
+                    return
             except (OSError, ValueError):
                 return  # the worker is gone: the reader reports it
-        try:
-            self.conn.send(None)
-        except (OSError, ValueError):
-            pass
 
     def _read_all(self) -> None:
+        """Hand what the worker sends to the loop, all that has arrived at once in one call."""
         while True:
             try:
-                msg = self.conn.recv()
+                batch = [self.conn.recv()]
+                while len(batch) < _BATCH and self.conn.poll():
+                    batch.append(self.conn.recv())
             except (EOFError, OSError):
                 break
-            if not self.pool.post(self._take, msg):
+            if not self.pool.post(self._take_all, batch):
                 return
         self.proc.join(5)
         self.pool.post(self._lost)
+
+    def _take_all(self, batch: list[tuple[Any, ...]]) -> None:
+        for msg in batch:
+            self._take(msg)
 
     def _take(self, msg: tuple[Any, ...]) -> None:
         kind = msg[0]
