@@ -10,6 +10,7 @@ from typing import Any
 
 import numpy as np
 import pytest
+import shapely
 
 from pathviz import collect, load_example, plan
 from pathviz.combinatorial.quadtree_cells import CellState, decompose
@@ -87,12 +88,43 @@ def next_settled(lesson: Lesson, demo: str, best: bool) -> list[float]:
     return list(xy[worse[-1]])
 
 
+def next_cell(settled: list[int], right: bool) -> list[float]:
+    """A point inside the cell the library's search enters next after the vertices ``settled``
+    (A* on maze_holonomic's vertical decomposition), or inside one it entered before."""
+    run = collect(plan(load_example("maze_holonomic"), "trapezoid", {"search": "astar"}, seed=1),
+                  keep=True)
+    cells = [shapely.Polygon(e.polygon) for e in run.events if e.type == "cell"]
+    at = {e.id: shapely.Point(e.pose[:2]) for e in run.events if e.type == "node" and e.tree == 2}
+    order = [e.id for e in run.events if e.type == "expand"]
+    assert order[:len(settled)] == settled  # the page shows the library's run
+
+    def inside(v: int) -> int | None:
+        return next((k for k, c in enumerate(cells) if c.buffer(-1e-6).contains(at[v])), None)
+
+    entered = {inside(v) for v in settled} - {None}
+    if not right:
+        k = next(iter(entered))
+    else:
+        k = next(c for c in map(inside, order[len(settled):]) if c is not None and c not in entered)
+    p = cells[k].representative_point()
+    return [p.x, p.y]
+
+
 def test_cell_decomposition_runs_and_scores(lesson):
     lesson.open("/tutorials/cell-decomposition")
     for demo in ("demo-trapezoid", "demo-quadtree", "demo-search"):
         lesson.wait_state(demo, "idle")
+    # which cell does the search enter next: the library's run says; a cell entered already is wrong
+    demo = "demo-trapezoid"
+    lesson.page.evaluate(WATCH, ["alg-trapezoid", "alg-search"])
+    fast(lesson, demo)
+    for right in (True, False):
+        lesson.click(demo, "demo-predict")
+        lesson.page.wait_for_selector(f"#{demo} .predict[data-state=asking]")
+        lesson.click_world(demo, *next_cell(lesson.demo(demo, "d.track.order"), right))
+        assert lesson.result(demo) == ("right" if right else "wrong")
     # the vertical decomposition to its end: every line of both blocks lit on the way
-    seen = run_to_end(lesson, "demo-trapezoid", "alg-trapezoid", "alg-search")
+    seen = run_to_end(lesson, demo, watch=False)
     every_line_highlighted(lesson, seen, {"fail"})  # the maze has a path
     readout = lesson.page.text_content("#demo-trapezoid .roadmap-readout")
     assert "Settled" in readout and " m, least clearance " in readout

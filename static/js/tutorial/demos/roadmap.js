@@ -23,9 +23,9 @@ register({
     "roadmap.search": "Search:", "roadmap.astar": "A*", "roadmap.dijkstra": "Dijkstra",
     "roadmap.readout": "Settled {settled} vertices; path {length} m, least clearance {clearance} m.",
     "roadmap.readout_none": "Settled {settled} vertices; no path: {reason}",
-    "roadmap.settle_prompt": "Vertex {id} (filled) has just been settled; its open neighbours now enter the frontier (all ringed). Which vertex will the search settle next? Click it.",
+    "roadmap.settle_prompt": "Vertex {id} (the purple dot) has just been settled; its open neighbours now enter the frontier. Which of the vertices ringed in purple will the search settle next? Click it.",
     "roadmap.settled": "It settled vertex {id}: g = {g} m, f = g + h = {f} m.",
-    "roadmap.cell_prompt": "The search walks from cell to cell; the filled vertex was settled last, the ringed ones may come next. Which cell will it enter next? Click inside it.",
+    "roadmap.cell_prompt": "The search walks from cell to cell; the purple dot was settled last, the vertices ringed in purple may come next. Which cell will it enter next? Click inside it.",
     "roadmap.entered": "It entered cell {id} (outlined).",
     "roadmap.state_prompt": "This mixed cell is split into four. Is the marked quarter free, full or mixed?",
     "roadmap.state_was": "The quarter is {state}.",
@@ -41,9 +41,9 @@ register({
     "roadmap.search": "Prohledávání:", "roadmap.astar": "A*", "roadmap.dijkstra": "Dijkstra",
     "roadmap.readout": "Uzavřeno {settled} uzlů; cesta {length} m, nejmenší odstup {clearance} m.",
     "roadmap.readout_none": "Uzavřeno {settled} uzlů; cesta není: {reason}",
-    "roadmap.settle_prompt": "Uzel {id} (vyplněný) byl právě uzavřen; jeho otevření sousedé teď vstoupí do fronty (zakroužkované jsou všechny). Který uzel prohledávání uzavře jako další? Klikněte na něj.",
+    "roadmap.settle_prompt": "Uzel {id} (fialová tečka) byl právě uzavřen; jeho otevření sousedé teď vstoupí do fronty. Který z fialově zakroužkovaných uzlů prohledávání uzavře jako další? Klikněte na něj.",
     "roadmap.settled": "Uzavřelo uzel {id}: g = {g} m, f = g + h = {f} m.",
-    "roadmap.cell_prompt": "Prohledávání postupuje z buňky do buňky; vyplněný uzel byl uzavřen naposledy, zakroužkované mohou přijít na řadu. Do které buňky vstoupí jako do další? Klikněte do ní.",
+    "roadmap.cell_prompt": "Prohledávání postupuje z buňky do buňky; fialová tečka byla uzavřena naposledy, fialově zakroužkované uzly mohou přijít na řadu. Do které buňky vstoupí jako do další? Klikněte do ní.",
     "roadmap.entered": "Vstoupilo do buňky {id} (orámovaná).",
     "roadmap.state_prompt": "Tato smíšená buňka se dělí na čtyři. Je vyznačená čtvrtina volná, plná, nebo smíšená?",
     "roadmap.state_was": "Čtvrtina je {state}.",
@@ -182,15 +182,15 @@ function searchSwitch(demo, reset) {
 function paintAsk(ctx, cam, demo) {
   ctx.setTransform(cam.dpr, 0, 0, cam.dpr, 0, 0);
   const ask = demo.ask;
-  if (ask?.kind === "frontier") {
-    ctx.strokeStyle = ctx.fillStyle = "#0072b2";
+  if (ask?.kind === "frontier") { // reddish purple: apart from the applet's orange frontier, blue closed set
+    ctx.strokeStyle = ctx.fillStyle = "#cc79a7";
     ctx.lineWidth = 2.5;
     for (const id of [...demo.track.candidates(), ask.settled]) {
       const p = demo.track.vertices.get(id);
       if (!p) continue;
       const [x, y] = worldToScreen(cam, p[0], p[1]);
       ctx.beginPath();
-      ctx.arc(x, y, id === ask.settled ? 6 : 8, 0, 2 * Math.PI);
+      ctx.arc(x, y, id === ask.settled ? 7 : 10, 0, 2 * Math.PI);
       if (id === ask.settled) ctx.fill(); else ctx.stroke();
     }
   }

@@ -99,13 +99,14 @@ export const EXERCISES = {
     const depth = sr.app.state.settings.params.depth;
     const parent = await until(demo, (ev) => ev && ev.type === "cell" && ev.state === "mixed" && (ev.depth ?? 0) < depth, animate);
     if (!parent) return predict.reveal({ right: false, text: t("roadmap.no_cell") });
-    const quarter = quarters(parent.polygon)[track.cells.size % 4];
+    const quarter = quarters(parent.polygon)[predict.total % 4]; // the first comes next (depth first)
     demo.ask = { kind: "quarter", polygon: quarter };
     const choices = ["free", "full", "mixed"].map((id) => ({ id, label: t(`roadmap.${id}`) }));
     const guess = await predict.ask({ kind: "choice", prompt: t("roadmap.state_prompt"), choices });
     const inside = (ev) => ev && ev.type === "cell" && (ev.depth ?? 0) === (parent.depth ?? 0) + 1 && sameSquare(ev.polygon, quarter);
     const child = await after(demo, (ev) => inside(ev) || (ev && ev.type === "cell" && (ev.depth ?? 0) <= (parent.depth ?? 0)), animate);
     demo.ask = null;
+    demo.answerCell = { polygon: quarter };
     if (!inside(child)) return predict.reveal({ right: false, text: t("roadmap.no_cell") });
     predict.reveal({ right: guess === child.state, answer: guess, text: t("roadmap.state_was", { state: t(`roadmap.${child.state}`) }) });
   },
