@@ -73,7 +73,7 @@ def start_pathviz(port: int, db: str, folder: Path,
     return proc
 
 
-def wait_pathviz(proc: subprocess.Popen[bytes], port: int, timeout_s: float = 60) -> None:
+def wait_pathviz(proc: subprocess.Popen[bytes], port: int, timeout_s: float = 180) -> None:
     _wait_http(f"http://127.0.0.1:{port}/api/limits", proc, proc.log,  # type: ignore[attr-defined]
                timeout_s)
 

@@ -4,7 +4,7 @@ sharing one PostgreSQL database, nginx on a third port in front of them (WebSock
 A scene saved through either process (or the proxy) loads through the other; both processes
 answer through the proxy; a run streams through the proxy with the events a direct connection
 gets for the same seed; the proxy keeps the Host, so a page from another site still cannot
-open a socket.
+open a socket; the load (``/metrics``) is scraped at each process, not through the proxy.
 """
 
 from __future__ import annotations
@@ -22,7 +22,7 @@ from websockets.sync.client import connect
 from deploy import Nginx, free_ports, site_conf, start_pathviz, stop, wait_pathviz
 from pathviz.web.catalog import example_json
 
-pytestmark = pytest.mark.timeout(120)
+pytestmark = pytest.mark.timeout(300)  # a loaded machine takes minutes to start six interpreters
 PARAMS = {"max_nodes": 300, "time_limit": 5.0}
 
 
@@ -107,3 +107,10 @@ def test_the_proxy_keeps_the_origin_check(deployment):
     with pytest.raises(InvalidStatus) as refused:
         _run(deployment["proxy"], origin="http://elsewhere.example")
     assert refused.value.response.status_code == 403
+
+
+def test_metrics_are_scraped_at_each_process_not_through_the_proxy(deployment):
+    assert httpx.get(f"http://{deployment['proxy']}/metrics", timeout=10).status_code == 404
+    for host in (deployment["a"], deployment["b"]):
+        r = httpx.get(f"http://{host}/metrics", timeout=10)
+        assert r.status_code == 200 and "# TYPE" in r.text
