@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 import shapely
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -67,3 +68,11 @@ def test_a_square_in_a_box_gives_four_cells_round_it():
     assert len(d) == 4 and len(d.sides) == 4  # left, below, above, right of the square
     assert np.allclose(sorted(d.areas()), [8.0, 8.0, 40.0, 40.0], atol=1e-7)
     assert d.locate(5.0, 5.0) is None and d.locate(5.0, 8.0) is not None
+
+
+def test_a_sweep_over_its_budget_is_refused():
+    from pathviz.combinatorial.free_space import TooLarge
+
+    sq = np.array([[4.0, 4.0], [6.0, 4.0], [6.0, 6.0], [4.0, 6.0]])
+    with pytest.raises(TooLarge, match="more than the 5 it may"):
+        decompose(free_space((0, 0, 10, 10), [sq], 0.5), max_crossings=5)

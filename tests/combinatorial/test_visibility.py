@@ -24,7 +24,9 @@ def brute_force(free: shapely.Geometry, s: tuple, g: tuple) -> float:
     closed = shapely.prepared.prep(free.buffer(1e-9))
     edges = []
     for i, j in itertools.combinations(range(len(allp)), 2):
-        if allp[i] != allp[j] and closed.covers(shapely.LineString([allp[i], allp[j]])):
+        if allp[i] == allp[j]:
+            edges.append((i, j, 0.0))  # one point (a start on the goal)
+        elif closed.covers(shapely.LineString([allp[i], allp[j]])):
             edges.append((i, j, float(np.hypot(*np.subtract(allp[i], allp[j])))))
     return float(floyd_warshall(len(allp), edges)[0, 1])
 

@@ -105,3 +105,22 @@ def test_the_search_is_a_word_parameter_with_its_choices():
     assert info["type"] == "str" and info["default"] == "astar"
     assert info["choices"] == ["astar", "dijkstra"]
     assert PLANNERS["trapezoid"].describe()["models"] == ["holonomic", "diff_drive"]
+
+
+def test_big_scenes_are_bounded_in_time_and_size(monkeypatch):
+    import json
+    from pathlib import Path
+
+    from pathviz.planners import graph_planner
+
+    data = json.loads((Path(__file__).parents[2] / "benchmarks" / "scenes"
+                       / "forest_400_reeds_shepp.json").read_text())
+    data["robot"] = {"model": "holonomic", "footprint": SQUARE}
+    sc = parse_scenario(data)
+    r = collect(plan(sc, "visibility_graph", {"time_limit": 0.05, "flood_fill": False}))
+    assert r.finished.status is Status.NO_PATH and "time limit of 0.05 s" in r.finished.reason
+    assert "says nothing about whether a path exists" in r.finished.reason  # no proof claimed
+    assert r.finished.stats.elapsed_s < 5  # 8,000 corners: the pairs are tested in pieces
+    monkeypatch.setattr(graph_planner, "MAX_BOUNDARY", 100)
+    r = collect(plan(sc, "trapezoid", {"flood_fill": False}))
+    assert "more than the 100 this planner takes" in r.finished.reason

@@ -11,6 +11,8 @@ listed in the grid cells a segment passes are tested.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -134,19 +136,24 @@ def _blocked(px, py, prv, nxt, a, b, x0, y0, h, gx, gy, ptr, items, seen, stamp
 
 
 @jit
-def _free_pairs(px, py, prv, nxt, nring, cand):  # type: ignore[no-untyped-def]
-    out_a, out_b = [0], [0]
-    out_a.pop()
-    out_b.pop()
+def _grid(px, py, nxt, nring):  # type: ignore[no-untyped-def]
     x0, y0 = px.min(), py.min()
     ext = max(px.max() - x0, py.max() - y0, 1e-9)
     g = max(1, min(256, int(np.sqrt(max(nring, 1)) * 1.5)))
     h = ext / g * (1 + 1e-9)
     ptr, items = _buckets(px, py, nxt, nring, x0, y0, h, g, g)
-    seen = np.full(max(nring, 1), -1, dtype=np.int64)
-    stamp = 0
+    return x0, y0, h, g, ptr, items
+
+
+@jit
+def _free_pairs(px, py, prv, nxt, cand, i0, i1, x0, y0, h, g, ptr, items, seen
+                ):  # type: ignore[no-untyped-def]
+    """The free tangent pairs (cand[i], cand[j]), i0 <= i < i1, i < j."""
+    out_a, out_b = [0], [0]
+    out_a.pop()
+    out_b.pop()
     m = len(cand)
-    for i in range(m):
+    for i in range(i0, i1):
         a = cand[i]
         for j in range(i + 1, m):
             b = cand[j]
@@ -159,16 +166,36 @@ def _free_pairs(px, py, prv, nxt, nring, cand):  # type: ignore[no-untyped-def]
             if prv[b] >= 0 and not (_tangent(px, py, prv, nxt, b, -dx, -dy)
                                     and _in_wedge(px, py, prv, nxt, b, -dx, -dy)):
                 continue
-            stamp += 1
-            if not _blocked(px, py, prv, nxt, a, b, x0, y0, h, g, g, ptr, items, seen, stamp):
+            if not _blocked(px, py, prv, nxt, a, b, x0, y0, h, g, g, ptr, items, seen,
+                            i * m + j):
                 out_a.append(a)
                 out_b.append(b)
     return np.array(out_a, dtype=np.int64), np.array(out_b, dtype=np.int64)
 
 
+_CHUNK = 2_000_000  # candidate pairs between two looks at ``stop``
+
+
 def free_pairs(px: NDArray[np.float64], py: NDArray[np.float64], prv: NDArray[np.int64],
-               nxt: NDArray[np.int64], nring: int, cand: NDArray[np.int64]
-               ) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
+               nxt: NDArray[np.int64], nring: int, cand: NDArray[np.int64],
+               stop: Callable[[], bool] = lambda: False
+               ) -> tuple[NDArray[np.int64], NDArray[np.int64]] | None:
     """The pairs of ``cand`` (point indices) joined by a free segment that is tangent to the
-    boundary at each end that is a ring vertex: the edges of the reduced visibility graph."""
-    return _free_pairs(px, py, prv, nxt, nring, cand)  # type: ignore[no-any-return]
+    boundary at each end that is a ring vertex: the edges of the reduced visibility graph.
+
+    The pairs are tested a few million at a time; None when ``stop()`` turns true between."""
+    x0, y0, h, g, ptr, items = _grid(px, py, nxt, nring)
+    seen = np.full(max(nring, 1), -1, dtype=np.int64)
+    m = len(cand)
+    rows = max(1, _CHUNK // max(m, 1))
+    got_a, got_b = [], []
+    for i0 in range(0, m, rows):
+        if stop():
+            return None
+        a, b = _free_pairs(px, py, prv, nxt, cand, i0, min(m, i0 + rows), x0, y0, h, g, ptr,
+                           items, seen)
+        got_a.append(a)
+        got_b.append(b)
+    if not got_a:
+        return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
+    return np.concatenate(got_a), np.concatenate(got_b)

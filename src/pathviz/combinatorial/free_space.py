@@ -25,10 +25,16 @@ import numpy as np
 import shapely
 from numpy.typing import NDArray
 
-__all__ = ["QUAD_SEGS", "MARGIN", "grown_radius", "free_space", "rings", "holds"]
+__all__ = ["QUAD_SEGS", "MARGIN", "MAX_BOUNDARY", "TooLarge", "grown_radius", "free_space",
+           "rings", "holds", "boundary_size"]
 
 QUAD_SEGS = 4
 MARGIN = 1e-6
+MAX_BOUNDARY = 50_000  # vertices of the free space's boundary the combinatorial methods take
+
+
+class TooLarge(ValueError):
+    """A structure would exceed what it is allowed to build; the message says what and why."""
 
 
 def grown_radius(radius: float, quad_segs: int = QUAD_SEGS) -> float:
@@ -78,3 +84,8 @@ def rings(free: shapely.Geometry) -> list[NDArray[np.float64]]:
 def holds(free: shapely.Geometry, x: float, y: float) -> bool:
     """Whether the point ``(x, y)`` lies in ``free`` or on its boundary."""
     return bool(shapely.intersects_xy(free, x, y))
+
+
+def boundary_size(free: shapely.Geometry) -> int:
+    """The number of vertices on ``free``'s boundary rings."""
+    return int(shapely.get_num_coordinates(free))

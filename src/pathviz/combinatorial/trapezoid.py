@@ -25,12 +25,13 @@ import numpy as np
 import shapely
 from numpy.typing import NDArray
 
-from pathviz.combinatorial.free_space import rings
+from pathviz.combinatorial.free_space import TooLarge, rings
 from pathviz.combinatorial.graph_search import Graph
 
-__all__ = ["Decomposition", "decompose"]
+__all__ = ["Decomposition", "decompose", "MAX_CROSSINGS"]
 
 _TOL = 1e-12
+MAX_CROSSINGS = 4_000_000  # (edge, slab) pairs of a sweep: some 200 MB of arrays at most
 
 
 @dataclass(frozen=True, slots=True)
@@ -102,8 +103,11 @@ def _cross(u: NDArray[np.float64], v: NDArray[np.float64]) -> NDArray[np.float64
     return u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]  # type: ignore[no-any-return]
 
 
-def decompose(free: shapely.Geometry) -> Decomposition:
-    """The vertical decomposition of ``free`` (a polygon or multipolygon, holes allowed)."""
+def decompose(free: shapely.Geometry, max_crossings: int = MAX_CROSSINGS) -> Decomposition:
+    """The vertical decomposition of ``free`` (a polygon or multipolygon, holes allowed).
+
+    Raises :class:`TooLarge` when the sweep would cross more than ``max_crossings`` edge and
+    slab pairs (each edge counts once for every slab it spans)."""
     segs = [np.concatenate([r, np.roll(r, -1, axis=0)], axis=1) for r in rings(free)]
     e = np.concatenate(segs) if segs else np.zeros((0, 4))
     e = e[e[:, 0] != e[:, 2]]  # vertical edges cross no slab
@@ -116,6 +120,9 @@ def decompose(free: shapely.Geometry) -> Decomposition:
     first = np.searchsorted(xs, e[:, 0])
     last = np.searchsorted(xs, e[:, 2])  # the edge spans slabs first .. last - 1
     span = last - first
+    if int(span.sum()) > max_crossings:
+        raise TooLarge(f"the decomposition would cut {int(span.sum()):,} pieces of edges, more "
+                       f"than the {max_crossings:,} it may (fewer or simpler obstacles)")
     edge = np.repeat(np.arange(len(e)), span)
     slab = first[edge] + np.arange(len(edge)) - np.repeat(np.cumsum(span) - span, span)
     ym = _y_at(e, edge, (xs[slab] + xs[slab + 1]) / 2)

@@ -17,6 +17,7 @@ compiled loop (:mod:`pathviz.combinatorial._sight`).
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -62,9 +63,11 @@ def reflex(pts: NDArray[np.float64], prv: NDArray[np.int64], nxt: NDArray[np.int
 
 
 def visibility_graph(free: shapely.Geometry, start: tuple[float, float],
-                     goal: tuple[float, float]) -> Visibility:
+                     goal: tuple[float, float], stop: Callable[[], bool] = lambda: False
+                     ) -> Visibility | None:
     """The reduced visibility graph of ``free`` with ``start`` and ``goal`` (metres), both in
-    ``free``'s closure; edge weights are the segments' lengths."""
+    ``free``'s closure; edge weights are the segments' lengths. None if ``stop()`` turned true
+    while the candidate segments were tested (some thousand corners take seconds)."""
     pts, prv, nxt = ring_points(free)
     v = len(pts)
     corners = reflex(pts, prv, nxt)
@@ -72,8 +75,11 @@ def visibility_graph(free: shapely.Geometry, start: tuple[float, float],
     prv2 = np.concatenate([prv, [-1, -1]]).astype(np.int64)
     nxt2 = np.concatenate([nxt, [-1, -1]]).astype(np.int64)
     cand = np.concatenate([[v, v + 1], corners]).astype(np.int64)
-    a, b = free_pairs(np.ascontiguousarray(allp[:, 0]), np.ascontiguousarray(allp[:, 1]),
-                      prv2, nxt2, v, cand)
+    pairs = free_pairs(np.ascontiguousarray(allp[:, 0]), np.ascontiguousarray(allp[:, 1]),
+                       prv2, nxt2, v, cand, stop)
+    if pairs is None:
+        return None
+    a, b = pairs
     g = Graph()
     for x, y in allp[cand]:
         g.add_vertex(x, y)

@@ -26,7 +26,7 @@ from typing import Any, ClassVar
 import numpy as np
 from numpy.typing import NDArray
 
-from pathviz.combinatorial.free_space import free_space
+from pathviz.combinatorial.free_space import MAX_BOUNDARY, TooLarge, boundary_size, free_space
 from pathviz.combinatorial.graph_search import METHODS, Graph, Push, Settle, search
 from pathviz.events import EdgeAdded, Event, FrontierPushed, NodeAdded, NodeExpanded, TreeId
 from pathviz.params import Param
@@ -43,6 +43,10 @@ SEARCH = Param("search", str, "astar", None, None,
 GRAPH_PARAMS = (SEARCH, *(Param("shortcut", bool, False, None, None, p.description)
                           if p.name == "shortcut" else p for p in COMMON_PARAMS))
 Build = Generator[Event, None, tuple[Graph, int, int] | None]
+PROOF = ("the graph is complete for the robot's circumscribed disc among the obstacles grown by "
+         "its radius (a polygon just outside the round offset, its corners up to 4.5 % "
+         "farther): no path exists for that disc, though a robot that is smaller than its disc "
+         "in some direction may still pass")
 
 
 class GraphPlanner(Planner):
@@ -50,10 +54,15 @@ class GraphPlanner(Planner):
 
     models: ClassVar[tuple[str, ...]] = ("holonomic", "diff_drive")
     params = GRAPH_PARAMS
-    not_a_proof = ("the graph is complete for the robot's circumscribed disc among the obstacles "
-                   "grown by its radius (a polygon just outside the round offset, its corners up "
-                   "to 4.5 % farther): no path exists for that disc, though a robot that is "
-                   "smaller than its disc in some direction may still pass")
+    proven = False  # the run showed that no path exists for the disc (else it was cut short)
+
+    @property
+    def not_a_proof(self) -> str:
+        """What a run without a path has shown (read by :func:`pathviz.run._finished`)."""
+        if self.proven:
+            return PROOF
+        return ("the graph was not built and searched to the end, so this says nothing about "
+                "whether a path exists")
 
     @classmethod
     def describe(cls) -> dict[str, Any]:
@@ -68,7 +77,16 @@ class GraphPlanner(Planner):
         self.radius = r = float(space.model.rho)
         obstacles = [np.asarray(o, dtype=np.float64) for o in space.checker.obstacles]
         free = free_space(np.asarray(space.bounds), obstacles, r)
-        built = yield from self.build(space, problem, free)
+        if (n := boundary_size(free)) > MAX_BOUNDARY:
+            self.stop = (f"the free space's boundary has {n:,} vertices, more than the "
+                         f"{MAX_BOUNDARY:,} this planner takes (fewer or simpler obstacles)")
+            return None
+        self.term = term  # builds that take long look at it (stop_reason) as they go
+        try:
+            built = yield from self.build(space, problem, free)
+        except TooLarge as too_large:
+            self.stop = str(too_large)
+            return None
         if built is None:
             return None
         graph, s, t = built
@@ -82,6 +100,7 @@ class GraphPlanner(Planner):
         return self.local_paths(space, problem, graph, path)
 
     def disc_outside(self, where: str) -> str:
+        self.proven = True
         return (f"the {where} is within {self.radius:.3g} m (the robot's circumscribed radius) "
                 f"of an obstacle or the bounds: the disc around it is not free")
 
@@ -110,6 +129,7 @@ class GraphPlanner(Planner):
             except StopIteration as done:
                 if done.value.path is None:
                     self.stop = self.unreached()
+                    self.proven = True
                 return done.value.path  # type: ignore[no-any-return]
             if isinstance(step, Push):
                 yield FrontierPushed(step.vertex, step.g, step.f, step.parent)

@@ -51,9 +51,10 @@ class VisibilityGraph(GraphPlanner):
             if not holds(free, float(pose[0]), float(pose[1])):
                 self.stop = self.disc_outside(where)
                 return None
-        vis = visibility_graph(free, (float(s[0]), float(s[1])), (float(g[0]), float(g[1])))
+        vis = visibility_graph(free, (float(s[0]), float(s[1])), (float(g[0]), float(g[1])),
+                               stop=lambda: self.stop_reason(self.term) is not None)
         yield from ()
-        return vis.graph, 0, 1
+        return None if vis is None else (vis.graph, 0, 1)
 
     def unreached(self) -> str:
         return ("start and goal are not joined in the visibility graph: no chain of free "
