@@ -128,3 +128,16 @@ def test_a_killed_worker_fails_its_run_with_a_message_and_is_replaced(served, ta
     again = streamed(served, talk, scenario=helpers.example("maze_holonomic"), planner="rrt",
                      params=FAST, seed=5)
     assert next(m for m in again if m["type"] == "result")["status"] == "solved"
+
+
+def test_serve_starts_a_worker_per_core_unless_told(monkeypatch, capsys):
+    from pathviz.cli import main
+    from pathviz.web.app import default_workers
+
+    monkeypatch.delenv("PATHVIZ_WORKERS", raising=False)
+    assert default_workers(Settings(), None) == len(os.sched_getaffinity(0))
+    assert default_workers(Settings(), 0) == 0
+    monkeypatch.setenv("PATHVIZ_WORKERS", "3")
+    assert default_workers(Settings(), None) == 3
+    assert main(["serve", "--port", "0", "--workers", "-1"]) == 2
+    assert capsys.readouterr().err == "pathviz: error: --workers must be 0 to 256, not -1\n"
