@@ -3,8 +3,9 @@
 On benchmarks/scenes/forest_100_holonomic.json (100 obstacles, the robot's circumscribed disc):
 the free space (obstacles grown, bounds shrunk: shapely), the vertical decomposition of it
 (:mod:`pathviz.combinatorial.trapezoid`) and its graph, and the reduced visibility graph
-(:mod:`pathviz.combinatorial.visibility`), each the median of ``--repeat`` runs after one
-warm-up (numba's compile or cache load). Peers measured in the same run on the same free space:
+(:mod:`pathviz.combinatorial.visibility`), each the median CPU time of ``--repeat`` runs after
+one warm-up (numba's compile or cache load). Peers measured in the same run on the same free
+space:
 shapely's constrained Delaunay triangulation (another decomposition of it into convex cells),
 and the same visibility test with every candidate segment checked against every boundary edge
 (no grid walk), which gives the same edges. Prints the figures and the ratios; the target is
@@ -38,12 +39,14 @@ SCENE = Path(__file__).parent / "scenes" / "forest_100_holonomic.json"
 
 
 def median_ms(fn: Callable[[], Any], repeat: int) -> tuple[float, Any]:
+    """The median CPU time of ``fn`` (ms; this process's, so a loaded machine's other work does
+    not count: every structure here is built in one thread) and its result."""
     out = fn()
     times = []
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         out = fn()
-        times.append(time.perf_counter() - t0)
+        times.append(time.process_time() - t0)
     return 1000 * statistics.median(times), out
 
 
