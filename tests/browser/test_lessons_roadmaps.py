@@ -224,3 +224,19 @@ def test_voronoi_keeps_clear_where_the_visibility_graph_hugs_in_czech(lesson):
     assert voronoi["clearance"] > 1.5 * visibility["clearance"]
     assert voronoi["length"] > visibility["length"]
     shot(lesson, "demo-visibility", "lesson-voronoi-roadmap-visibility-cs")
+
+
+def test_a_planner_the_server_lacks_is_said_so(lesson):
+    """A server without the Voronoi planner: its demo says so and offers no buttons; the other
+    demo of the page runs as usual."""
+
+    def without_voronoi(route: Any) -> None:
+        planners = route.fetch().json()
+        route.fulfill(json=[p for p in planners if p["name"] != "voronoi"])
+
+    lesson.page.route("**/api/planners*", without_voronoi)
+    lesson.open("/tutorials/voronoi-roadmap")
+    lesson.wait_state("demo-voronoi", "unavailable")
+    assert "no planner “voronoi”" in lesson.page.text_content("#demo-voronoi .narration")
+    assert lesson.page.locator("#demo-voronoi button:enabled").count() == 0
+    lesson.wait_state("demo-visibility", "idle")
