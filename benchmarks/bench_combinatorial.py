@@ -6,9 +6,9 @@ the free space (obstacles grown, bounds shrunk: shapely), the vertical decomposi
 (:mod:`pathviz.combinatorial.visibility`), each the median CPU time of ``--repeat`` runs after
 one warm-up (numba's compile or cache load). Peers measured in the same run on the same free
 space: shapely's constrained Delaunay triangulation (another decomposition of it into convex
-cells), and the same visibility test with every candidate segment checked against every boundary edge
-(no grid walk), which gives the same edges. Prints the figures and the ratios; the target is
-under 100 ms for each structure.
+cells), and the same visibility test with every candidate segment checked against every
+boundary edge (no grid walk), which gives the same edges. Prints the figures and the ratios;
+the target is under 100 ms for each structure.
 
     .venv/bin/python benchmarks/bench_combinatorial.py [--repeat 7]
 """
