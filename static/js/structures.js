@@ -110,7 +110,8 @@ export function structuresRoom(root, app) {
 
   function renderCounts(out, total) {
     const body = table.tBodies[0];
-    const rows = out.volumes.map((v) => [t(`volume.${v.kind}`, v.kind), v.pairs, v.wasted, v.poses]);
+    const label = (kind) => volumeSel.querySelector(`option[value=${kind}]`)?.textContent ?? kind;
+    const rows = out.volumes.map((v) => [label(v.kind), v.pairs, v.wasted, v.poses]);
     rows.push([t("structures.exact", "colliding (exact)"), out.exact.pairs, 0, out.exact.poses]);
     body.replaceChildren(...rows.map(([name, pairs, wasted, poses], i) => {
       const tr = document.createElement("tr");

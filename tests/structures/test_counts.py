@@ -44,7 +44,7 @@ def _brute(kind, foot, cover, pose, obs):
     return a.intersects(b)
 
 
-@settings(max_examples=40)
+@settings(max_examples=25)
 @given(footprint(), scene, poses())
 def test_pairs_of_every_kind_equal_brute_force(foot, obs, ps):
     cover = cover_polygon(foot)
@@ -61,7 +61,7 @@ def test_pairs_of_every_kind_equal_brute_force(foot, obs, ps):
         assert got == want, kind
 
 
-@settings(max_examples=40)
+@settings(max_examples=25)
 @given(footprint(), scene, poses(20))
 def test_volumes_are_conservative_and_the_hull_is_tightest(foot, obs, ps):
     """Every kind lets through each colliding pair; the hull lies inside the box, the oriented

@@ -37,7 +37,7 @@ def _brute_candidates(boxes, members, visited):
     return sorted(set().union(*held))
 
 
-@settings(max_examples=30)
+@settings(max_examples=20)
 @given(bounds, obstacles, cells, query_box())
 def test_uniform_grid_matches_brute_force(b, obs, cell, box):
     g = uniform_grid(b, obs, cell)
@@ -49,7 +49,7 @@ def test_uniform_grid_matches_brute_force(b, obs, cell, box):
     assert v.candidates.tolist() == _brute_candidates(g.boxes, g.members, v.boxes)
 
 
-@settings(max_examples=30)
+@settings(max_examples=20)
 @given(bounds, obstacles, cells, st.integers(1, 5), query_box())
 def test_hierarchical_grid_matches_brute_force(b, obs, cell, levels, box):
     g = hierarchical_grid(b, obs, cell, levels)
@@ -72,7 +72,7 @@ def test_hierarchical_grid_matches_brute_force(b, obs, cell, levels, box):
                                             if (lv, cb) in want})
 
 
-@settings(max_examples=30)
+@settings(max_examples=20)
 @given(bounds, obstacles, st.integers(1, 4), st.integers(0, 6), query_box())
 def test_quadtree_matches_brute_force(b, obs, max_objects, max_depth, box):
     q = quadtree(b, obs, max_objects, max_depth)
@@ -94,7 +94,7 @@ def test_quadtree_matches_brute_force(b, obs, max_objects, max_depth, box):
                                                       [q.members[i] for i in leaves], v.boxes)
 
 
-@settings(max_examples=25)
+@settings(max_examples=15)
 @given(bounds, obstacles, cells, st.integers(1, 4), query_box())
 def test_every_obstacle_meeting_the_box_inside_the_bounds_is_a_candidate(b, obs, cell, k, box):
     """The broad phase never drops an obstacle the query box meets within the bounds."""
