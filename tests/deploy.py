@@ -4,6 +4,7 @@
 file) and waits until it answers; :class:`Nginx` runs Debian's nginx in the foreground with
 ``deploy/nginx-pathviz.conf`` as it is shipped, only its ports changed, inside a minimal main
 configuration whose pid, logs and temporary files live in a folder of the test's.
+:func:`deployed` runs the whole of it for as long as its ``with`` block lasts.
 """
 
 from __future__ import annotations
@@ -16,11 +17,16 @@ import socket
 import subprocess
 import sys
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
+from typing import Any
 
 import httpx
+import pytest
 
-__all__ = ["SITE_CONF", "free_ports", "site_conf", "start_pathviz", "stop", "Nginx"]
+__all__ = ["SITE_CONF", "free_ports", "site_conf", "start_pathviz", "wait_pathviz", "stop", "Nginx",
+           "deployed"]
 
 SITE_CONF = Path(__file__).resolve().parents[1] / "deploy" / "nginx-pathviz.conf"
 
@@ -118,3 +124,28 @@ class Nginx:
     def stop(self) -> None:
         if self.proc is not None:
             stop(self.proc, signal.SIGQUIT)  # nginx's graceful stop
+
+
+@contextmanager
+def deployed(db: str, folder: Path) -> Iterator[dict[str, Any]]:
+    """Two pathviz processes on the database ``db``, nginx in front: their addresses."""
+    if shutil.which("nginx") is None and not os.path.exists("/usr/sbin/nginx"):
+        msg = "nginx is not installed (apt-get install -y nginx)"
+        if os.environ.get("CI"):
+            pytest.fail(msg)
+        pytest.skip(msg)
+    a, b, proxy = free_ports(3)
+    # one planner worker process each (PATHVIZ_WORKERS): the runs take the serving path, and
+    # not every core's worker starts at once on a small machine
+    procs = [start_pathviz(port, db, folder, {"PATHVIZ_WORKERS": "1"}) for port in (a, b)]
+    nginx = Nginx(folder / "nginx", site_conf(proxy, [a, b]))
+    try:
+        for proc, port in zip(procs, (a, b), strict=True):
+            wait_pathviz(proc, port)
+        nginx.start(proxy)
+        yield {"a": f"127.0.0.1:{a}", "b": f"127.0.0.1:{b}", "proxy": f"127.0.0.1:{proxy}",
+               "procs": procs}
+    finally:
+        nginx.stop()
+        for proc in procs:
+            stop(proc)

@@ -10,8 +10,6 @@ open a socket; the load (``/metrics``) is scraped at each process, not through t
 from __future__ import annotations
 
 import json
-import os
-import shutil
 from typing import Any
 
 import httpx
@@ -19,35 +17,17 @@ import pytest
 from websockets.exceptions import InvalidStatus
 from websockets.sync.client import connect
 
-from deploy import Nginx, free_ports, site_conf, start_pathviz, stop, wait_pathviz
+from deploy import deployed
 from pathviz.web.catalog import example_json
 
-pytestmark = pytest.mark.timeout(300)  # a loaded machine takes minutes to start six interpreters
+pytestmark = pytest.mark.timeout(300)  # a loaded machine takes a minute or more to start them
 PARAMS = {"max_nodes": 300, "time_limit": 5.0}
 
 
 @pytest.fixture(scope="module")
-def deployment(postgres, tmp_path_factory) -> Any:
-    if shutil.which("nginx") is None and not os.path.exists("/usr/sbin/nginx"):
-        msg = "nginx is not installed (apt-get install -y nginx)"
-        pytest.fail(msg) if os.environ.get("CI") else pytest.skip(msg)
-    folder = tmp_path_factory.mktemp("deployment")
-    db = postgres.url("deploy")
-    a, b, proxy = free_ports(3)
-    # one planner worker process each (PATHVIZ_WORKERS): the runs take the serving path, and
-    # six interpreters do not start at once on a small machine
-    procs = [start_pathviz(port, db, folder, {"PATHVIZ_WORKERS": "1"}) for port in (a, b)]
-    nginx = Nginx(folder / "nginx", site_conf(proxy, [a, b]))
-    try:
-        for proc, port in zip(procs, (a, b), strict=True):
-            wait_pathviz(proc, port)
-        nginx.start(proxy)
-        yield {"a": f"127.0.0.1:{a}", "b": f"127.0.0.1:{b}", "proxy": f"127.0.0.1:{proxy}",
-               "procs": procs}
-    finally:
-        nginx.stop()
-        for proc in procs:
-            stop(proc)
+def deployment(postgres, tmp_path_factory):
+    with deployed(postgres.url("deploy"), tmp_path_factory.mktemp("deployment")) as addresses:
+        yield addresses
 
 
 def _save(host: str, seed: int) -> str:
