@@ -1,13 +1,15 @@
 """The combinatorial planners in the applet: the vertical cell decomposition and the visibility
 graph draw their cells, graph, frontier and closed set and the path, on an example and on a
-scene drawn through the UI, with the search chosen in the planner form."""
+scene drawn through the UI, with the search chosen in the planner form; a car is refused."""
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterator
 from typing import Any
 
 import pytest
+from playwright.sync_api import expect
 
 from .conftest import Applet
 from .pages import module_applet
@@ -76,4 +78,13 @@ def test_a_drawn_scene_is_decomposed_and_searched_by_dijkstra(page: Applet) -> N
     run_to_end(page)
     assert page.get("search.cells") == 0 and page.get("search.closed") > 0
     page.screenshot("combinatorial-drawn-visibility")
+    page.choose_planner("rrt-connect")  # the page is shared: leave it on a planner for any robot
+
+
+def test_a_car_is_refused_before_any_request(page: Applet) -> None:
+    page.open_example("open_dubins")
+    page.choose_planner("visibility_graph")
+    run = page.page.locator("[data-command=run]").first
+    expect(run).to_be_disabled()
+    expect(run).to_have_attribute("title", re.compile("plans only for holonomic, diff_drive"))
     page.choose_planner("rrt-connect")  # the page is shared: leave it on a planner for any robot
