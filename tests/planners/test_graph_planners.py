@@ -5,10 +5,17 @@ from __future__ import annotations
 
 from typing import Any
 
+import numpy as np
 import pytest
+import shapely
+from hypothesis import event, given, settings
+from hypothesis import strategies as st
 
+from combinatorial_scenes import BOUNDS, point_pairs
+from combinatorial_scenes import obstacles as random_obstacles
 from helpers import example_as
 from pathcheck import path_problems
+from pathviz.combinatorial.free_space import free_space
 from pathviz.events import (
     CellAdded,
     EdgeAdded,
@@ -23,6 +30,7 @@ from pathviz.scenario import ScenarioError, parse_scenario
 
 PLANNERS = ("trapezoid", "visibility_graph")
 SQUARE = [[0.3, -0.25], [0.3, 0.25], [-0.3, 0.25], [-0.3, -0.25]]
+DISC = float(np.hypot(0.3, 0.25))  # the square's circumscribed radius, the disc planned for
 
 
 def scene(obstacles: list, start: list, goal: list, model: str = "holonomic") -> Any:
@@ -124,3 +132,32 @@ def test_big_scenes_are_bounded_in_time_and_size(monkeypatch):
     monkeypatch.setattr(graph_planner, "MAX_BOUNDARY", 100)
     r = collect(plan(sc, "trapezoid", {"flood_fill": False}))
     assert "more than the 100 this planner takes" in r.finished.reason
+
+
+@settings(max_examples=12, deadline=None)
+@given(random_obstacles(max_count=4), st.data())
+def test_a_path_exists_exactly_when_start_and_goal_share_a_free_region(obs, data):
+    """Both planners are complete for the disc: solved exactly when one part of the disc's free
+    space (shapely) holds start and goal, and then the path is valid (tests/pathcheck.py)."""
+    # A wall across the bounds with a gap: shut, narrower than the disc, or open.
+    x, gap = data.draw(st.floats(3.0, 17.0)), data.draw(st.sampled_from([0.0, 0.6, 2.0]))
+    y = data.draw(st.floats(1.0, 11.0))
+    obs = [*obs, np.array([[x, 0.0], [x + 0.3, 0.0], [x + 0.3, y], [x, y]])]
+    if y + gap < BOUNDS[3]:
+        obs.append(np.array([[x, y + gap], [x + 0.3, y + gap], [x + 0.3, 14.0], [x, 14.0]]))
+    free = free_space(BOUNDS, obs, DISC)
+    pts = point_pairs(data.draw, free, 2)
+    if len(pts) < 2:
+        return
+    sc = parse_scenario({"name": "random", "bounds": list(BOUNDS),
+                         "obstacles": [o.tolist() for o in obs],
+                         "robot": {"model": "holonomic", "footprint": SQUARE},
+                         "start": [*pts[0], 0.0], "goal": [*pts[1], 1.0]})
+    together = any(p.covers(shapely.Point(pts[0])) and p.covers(shapely.Point(pts[1]))
+                   for p in getattr(free, "geoms", [free]))
+    event("one region" if together else "apart")
+    for planner in PLANNERS:
+        r = collect(plan(sc, planner, {"flood_fill": False}))
+        assert r.solved == together, (planner, r.finished.reason)
+        if r.solution is not None:
+            assert path_problems(sc, r.solution.to_dict(), 0.1) == [], planner
