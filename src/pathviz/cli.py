@@ -97,6 +97,12 @@ def _compare(args: argparse.Namespace) -> int:
     return 0
 
 
+def _structures(args: argparse.Namespace) -> int:
+    from pathviz.structures.command import run_structures
+
+    return run_structures(args, _load(args.scenario))
+
+
 def _bench(args: argparse.Namespace) -> int:
     from pathviz.bench.cli import run_bench
 
@@ -174,6 +180,10 @@ def build_parser() -> argparse.ArgumentParser:
 
     add_bench(sub)
     sub.choices["bench"].set_defaults(func=_bench)
+    from pathviz.structures.command import add_parser as add_structures
+
+    add_structures(sub)
+    sub.choices["structures"].set_defaults(func=_structures)
 
     p = sub.add_parser("planners", help="list the planners and their parameters")
     p.add_argument("--json", action="store_true")

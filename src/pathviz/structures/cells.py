@@ -9,7 +9,8 @@ import numpy as np
 import shapely
 from numpy.typing import NDArray
 
-__all__ = ["Cells", "Visit", "TooManyCells", "MAX_CELLS", "members_of", "polygons_of"]
+__all__ = ["Cells", "Visit", "TooManyCells", "MAX_CELLS", "members_of", "polygons_of",
+           "default_cell"]
 
 MAX_CELLS = 40_000
 """Most cells one partition may have (a request asking for more is refused)."""
@@ -81,3 +82,12 @@ def polygons_of(obstacles: list[NDArray[np.float64]]) -> NDArray[np.object_]:
     owner = np.repeat(np.arange(len(sizes)), sizes)
     rings = shapely.linearrings(np.vstack(obstacles), indices=owner)
     return np.asarray(shapely.polygons(rings), dtype=object)
+
+
+def default_cell(bounds: NDArray[np.float64] | tuple[float, ...]) -> float:
+    """A cell side giving 16 cells along the longer side of ``bounds`` (xmin, ymin, xmax, ymax).
+
+    >>> default_cell((0, 0, 32, 20))
+    2.0
+    """
+    return float(max(bounds[2] - bounds[0], bounds[3] - bounds[1])) / 16

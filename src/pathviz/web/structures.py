@@ -23,18 +23,13 @@ from pathviz.structures import (
     robot_volumes,
     uniform_grid,
 )
-from pathviz.structures.cells import TooManyCells, polygons_of
+from pathviz.structures.cells import TooManyCells, default_cell, polygons_of
 from pathviz.structures.volumes import Volumes
 
-__all__ = ["partition", "volumes", "counts", "MAX_PAIRS", "default_cell"]
+__all__ = ["partition", "volumes", "counts", "MAX_PAIRS"]
 
 MAX_PAIRS = 1_000_000
 """Most pose-obstacle pairs one counts request may replay (poses times obstacles)."""
-
-
-def default_cell(bounds: Any) -> float:
-    """A cell side giving 16 cells along the longer side of the bounds."""
-    return float(max(bounds[2] - bounds[0], bounds[3] - bounds[1])) / 16
 
 
 def _obstacles(sc: Scenario) -> list[NDArray[np.float64]]:
