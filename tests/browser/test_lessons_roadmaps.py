@@ -102,8 +102,9 @@ def next_cell(settled: list[int], right: bool) -> list[float]:
         return next((k for k, c in enumerate(cells) if c.buffer(-1e-6).contains(at[v])), None)
 
     entered = {inside(v) for v in settled} - {None}
-    if not right:
-        k = next(iter(entered))
+    if not right:  # an entered cell at least a metre from the next one
+        nxt = next(c for c in map(inside, order[len(settled):]) if c is not None and c not in entered)
+        k = next(c for c in entered if cells[c].distance(cells[nxt]) > 1.0)
     else:
         k = next(c for c in map(inside, order[len(settled):]) if c is not None and c not in entered)
     p = cells[k].representative_point()
@@ -114,6 +115,8 @@ def test_cell_decomposition_runs_and_scores(lesson):
     lesson.open("/tutorials/cell-decomposition")
     for demo in ("demo-trapezoid", "demo-quadtree", "demo-search"):
         lesson.wait_state(demo, "idle")
+    assert lesson.page.locator("main .katex").count() > 20
+    assert lesson.page.locator("main .katex-error").count() == 0
     # which cell does the search enter next: the library's run says; a cell entered already is wrong
     demo = "demo-trapezoid"
     lesson.page.evaluate(WATCH, ["alg-trapezoid", "alg-search"])
@@ -121,8 +124,12 @@ def test_cell_decomposition_runs_and_scores(lesson):
     for right in (True, False):
         lesson.click(demo, "demo-predict")
         lesson.page.wait_for_selector(f"#{demo} .predict[data-state=asking]")
-        lesson.click_world(demo, *next_cell(lesson.demo(demo, "d.track.order"), right))
-        assert lesson.result(demo) == ("right" if right else "wrong")
+        order = lesson.demo(demo, "d.track.order")
+        target = next_cell(order, right)
+        lesson.click_world(demo, *target)
+        assert lesson.result(demo) == ("right" if right else "wrong"), (
+            target, order, lesson.page.text_content(f"#{demo} .predict-result"),
+            lesson.demo(demo, "[d.predict.guess, d.track.order, [...d.track.entered]]"))
     # the vertical decomposition to its end: every line of both blocks lit on the way
     seen = run_to_end(lesson, demo, watch=False)
     every_line_highlighted(lesson, seen, {"fail"})  # the maze has a path
@@ -199,6 +206,8 @@ def test_voronoi_keeps_clear_where_the_visibility_graph_hugs_in_czech(lesson):
     for demo in ("demo-voronoi", "demo-visibility"):
         lesson.wait_state(demo, "idle")
     assert lesson.page.text_content("#demo-voronoi .demo-run").strip().endswith("Spustit")
+    assert lesson.page.locator("main .katex").count() > 20
+    assert lesson.page.locator("main .katex-error").count() == 0
     # where does the start retract to: the library's join point is right
     demo = "demo-voronoi"
     lesson.page.evaluate(WATCH, ["alg-voronoi", "alg-search-v"])

@@ -8,7 +8,9 @@ import re
 from html.parser import HTMLParser
 
 import pytest
+import shapely
 
+from pathviz import collect, load_example, plan
 from pathviz.planners import PLANNERS
 from pathviz.web.assets import asset_dir
 from pathviz.web.lessons import LANGS, LESSONS, find, lesson_url
@@ -111,3 +113,24 @@ def test_both_languages_have_the_same_demos_and_lines(client, slug):
             "data-start", "data-goal")
     assert [{k: d.get(k) for k in keep} for d in en.demos] == \
         [{k: d.get(k) for k in keep} for d in cs.demos]
+
+
+def _run(planner: str, params: dict[str, object], **moved: list[float]) -> tuple[int, float, float]:
+    """Settled vertices, path length and least clearance of a run on open_holonomic."""
+    sc = load_example("open_holonomic").model_copy(update=moved)
+    run = collect(plan(sc, planner, params, seed=1), keep=True)
+    sol = next(e for e in run.events if e.type == "solution")
+    walls = shapely.union_all([shapely.Polygon(o) for o in sc.obstacles]
+                              + [shapely.box(*sc.bounds).exterior])
+    least = min(walls.distance(shapely.Point(p[:2])) for p in sol.poses)
+    return sum(e.type == "expand" for e in run.events), sol.length, least
+
+
+def test_the_figures_the_lessons_quote_are_the_planners():
+    dijkstra, astar = (_run("quadtree", {"depth": 5, "search": s}) for s in ("dijkstra", "astar"))
+    assert 220 <= dijkstra[0] <= 280 and 90 <= astar[0] <= 130  # "about 250" and "about 110"
+    assert dijkstra[1] == pytest.approx(astar[1], rel=1e-9)  # the same length
+    ends = {"start": [4.0, 7.0, 0.0], "goal": [26.0, 4.0, 0.0]}
+    voronoi, visibility = (_run(p, {}, **ends) for p in ("voronoi", "visibility_graph"))
+    assert round(voronoi[1]) == 32 and round(visibility[1]) == 24  # "about 32 m", "about 24 m"
+    assert round(voronoi[2], 1) == 1.5 and round(visibility[2], 1) == 0.6

@@ -1,13 +1,15 @@
 // "Predict the next step" for the combinatorial planners of lessons 5 and 6, each answered by
 // the server's next events (nothing is computed in the page to score against):
 //   settle        which frontier vertex does Dijkstra or A* settle next? (click it)
-//   cell-entered  which cell does the search enter next? (click inside it)
+//   cell-entered  which cell does the search enter next? (click inside it, or within
+//                 data-tolerance metres of it)
 //   cell-state    a mixed cell is split: is its marked quarter free, full or mixed?
 //   retract       where does the start retract to on the diagram? (click the point; scored
 //                 within data-tolerance metres)
 
 import { num, t } from "../i18n.js";
 import { scorePoint } from "../predict.js";
+import { boundaryDistance } from "./search_track.js";
 
 const isSearch = (ev) => ev && (ev.type === "frontier" || (ev.type === "expand" && ev.tree === 2));
 const isSettle = (ev) => ev && ev.type === "expand" && ev.tree === 2;
@@ -89,9 +91,10 @@ export const EXERCISES = {
     if (!next) return predict.reveal({ right: false, text: t("roadmap.no_cell") });
     const cell = track.cellInside(track.vertices.get(next.id));
     demo.answerCell = cell;
+    // Inside it, or within the tolerance of it: some cells are slivers a click can hardly hit.
     const mine = track.cellAt(guess);
-    predict.reveal({ right: mine !== null && mine.id === cell.id, answer: track.vertices.get(next.id),
-      text: t("roadmap.entered", { id: cell.id }) });
+    const right = (mine !== null && mine.id === cell.id) || boundaryDistance(guess, cell.polygon) <= demo.tolerance;
+    predict.reveal({ right, answer: track.vertices.get(next.id), text: t("roadmap.entered", { id: cell.id }) });
   },
 
   async "cell-state"(demo, animate) {
