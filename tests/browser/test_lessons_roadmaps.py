@@ -102,11 +102,9 @@ def next_cell(settled: list[int], right: bool) -> list[float]:
         return next((k for k, c in enumerate(cells) if c.buffer(-1e-6).contains(at[v])), None)
 
     entered = {inside(v) for v in settled} - {None}
-    if not right:  # an entered cell at least a metre from the next one
-        nxt = next(c for c in map(inside, order[len(settled):]) if c is not None and c not in entered)
-        k = next(c for c in entered if cells[c].distance(cells[nxt]) > 1.0)
-    else:
-        k = next(c for c in map(inside, order[len(settled):]) if c is not None and c not in entered)
+    nxt = next(c for c in map(inside, order[len(settled):]) if c is not None and c not in entered)
+    # wrong: an entered cell at least a metre from the next one
+    k = nxt if right else next(c for c in entered if cells[c].distance(cells[nxt]) > 1.0)
     p = cells[k].representative_point()
     return [p.x, p.y]
 
