@@ -36,7 +36,8 @@ from pathcheck import (
     wrap,
 )
 
-__all__ = ["trailer_problems", "trailer_poses", "integrate_hitch", "HITCH_TOL", "STEP"]
+__all__ = ["trailer_problems", "trailer_poses", "integrate_hitch", "motion_problems_of",
+           "bodies_collide", "HITCH_TOL", "STEP"]
 
 HITCH_TOL = 0.01  # radians
 STEP = 0.01  # metres of rear-axle travel per Runge-Kutta step
@@ -192,3 +193,30 @@ def _travel(spec: _Spec, fine: np.ndarray, params: np.ndarray, at: list[float],
         return [f"between checked poses {bad[0]} and {bad[0] + 1} a body point moves "
                 f"{steps[bad[0]]:.4g} m > resolution {resolution:g}"]
     return []
+
+
+def motion_problems_of(scenario: Any, path: dict[str, Any], frm: np.ndarray, to: np.ndarray,
+                       where: str) -> list[str]:
+    """A reported trailer motion from pose ``frm`` to pose ``to`` (4 values each): drivable,
+    joined in position and heading, and its hitch angle integrated from ``frm`` arrives at
+    ``to``'s within ``HITCH_TOL``."""
+    spec = _Spec(scenario)
+    car = Robot("reeds_shepp", spec.car, spec.r)
+    _, end, out = _chain(frm, [path])
+    out = [f"{where}: {m}" for m in out] + motion_problems(car, path, where)
+    if math.hypot(end[0] - to[0], end[1] - to[1]) > 1e-6 or abs(float(wrap(end[2] - to[2]))) > 1e-6:
+        out.append(f"{where} ends at {np.round(end, 6).tolist()}, not at {list(to)}")
+    phi = float(frm[3])
+    for s in (Seg.of(d) for d in path["segments"]):
+        phi = float(integrate_hitch(phi, s, np.array([1.0]), spec.a, spec.d)[0])
+    if abs(float(wrap(phi - to[3]))) > HITCH_TOL:
+        out.append(f"{where}: the hitch angle arrives at {phi:.4f}, the pose says {to[3]:.4f}")
+    return out
+
+
+def bodies_collide(scenario: Any, poses: np.ndarray) -> np.ndarray:
+    """Per pose (N, 4): whether the car or the trailer leaves the bounds or meets an obstacle."""
+    spec = _Spec(scenario)
+    poses = np.atleast_2d(np.asarray(poses, dtype=float))
+    return (collides(scenario, spec.car, poses[:, :3])
+            | collides(scenario, spec.trailer, trailer_poses(poses, spec.a, spec.d)))
