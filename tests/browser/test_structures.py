@@ -125,6 +125,14 @@ def test_lesson_demos_walk_the_broad_phase_and_count_the_volumes(chromium: Any,
         assert seen == ["box", "cells", "collect", "narrow"]
         q = lesson.demo("demo-partition", "d.answer.query")
         assert set(q["colliding"]) <= set(q["candidates"])
+        lesson.click("demo-partition", "demo-predict")
+        page.wait_for_selector("#demo-partition .predict[data-state=asking]")
+        assert lesson.current_line("alg-broad") == ["cells"]
+        truth = len(lesson.demo("demo-partition", "d.answer.query.candidates"))
+        right = "4+" if truth >= 4 else str(truth)
+        page.click(f"#demo-partition .predict button:text-is('{right}')")
+        assert lesson.result("demo-partition") == "right"
+        assert lesson.current_line("alg-broad") == ["narrow"]
         lesson.click("demo-partition", "demo-run")
         lesson.wait_state("demo-partition", "done")
         totals = lesson.demo("demo-partition", "d.totals")

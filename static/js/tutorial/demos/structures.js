@@ -12,6 +12,7 @@ import { paintRobot } from "../../paint_scene.js";
 import { COLORS } from "../../palette.js";
 import { paintStructures } from "../../structures_paint.js";
 import { num, register, t } from "../i18n.js";
+import { Predict } from "../predict.js";
 import { Pseudocode } from "../pseudocode.js";
 import { DemoShell, el } from "../shell.js";
 import { bindWalk, paintBackdrop, seeded, userScene } from "./stages.js";
@@ -30,6 +31,9 @@ register({
     "structures.vsummary": "{n} poses: the {kind} let {k} of {pairs} pairs through to the exact test; {hits} collide.",
     "structures.col.kind": "volume", "structures.col.pairs": "tests let through", "structures.col.wasted": "in vain",
     "structures.exact": "colliding (exact)",
+    "structures.ask": "The robot's box and the cells it visits are drawn. How many obstacles will reach the narrow phase?",
+    "structures.ask_volumes": "The robot's volume is drawn. With how many obstacles' volumes will it overlap?",
+    "structures.told": "{k} obstacle(s) reach the narrow phase; {hits} collide.",
   },
   cs: {
     "structures.grid": "pravidelná mřížka", "structures.hgrid": "hierarchická mřížka", "structures.quadtree": "quadtree",
@@ -44,6 +48,9 @@ register({
     "structures.vsummary": "{n} konfigurací: {kind} propustí k přesnému testu {k} z {pairs} dvojic; kolidujících {hits}.",
     "structures.col.kind": "obalové těleso", "structures.col.pairs": "propuštěné testy", "structures.col.wasted": "zbytečně",
     "structures.exact": "kolidující (přesně)",
+    "structures.ask": "Obdélník robota a buňky, které navštíví, jsou nakreslené. Kolik překážek půjde do úzké fáze?",
+    "structures.ask_volumes": "Obalové těleso robota je nakreslené. S tělesy kolika překážek se bude protínat?",
+    "structures.told": "Do úzké fáze jde překážek: {k}; kolidujících: {hits}.",
   },
 });
 
@@ -179,6 +186,7 @@ export async function mount(root) {
     root.dataset.kind = demo.kind;
     pressed(demo.kind);
     code?.clear();
+    demo.predict?.clear();
     if (showCounts) showCounts(demo.counts, demo.kind);
     shell.setState("idle");
     shell.narrate(t("demo.ready"));
@@ -186,6 +194,33 @@ export async function mount(root) {
   }
 
   bindWalk(shell, reset, stepOnce, () => demo.i < n, () => !demo.busy);
+
+  // Predict: the next pose is queried up to its cells (or its volume), then the student says how
+  // many obstacles go on; the rest of the walk reveals it.
+  const predict = new Predict(shell);
+  demo.predict = predict;
+  const ask = el("button", "demo-predict");
+  ask.type = "button";
+  ask.textContent = `? ${t("predict.start")}`;
+  ask.addEventListener("click", async () => {
+    if (shell.state === "predict" || demo.i >= n || demo.busy) return;
+    while (demo.line !== -1 && demo.i < n) await stepOnce();
+    if (demo.i >= n) return;
+    const k = demo.i;
+    const upTo = mode === "partition" ? 2 : 1;  // the lines before the count is known
+    while (demo.i === k && demo.line < upTo - 1) await stepOnce();
+    const a = demo.answer;
+    const truth = mode === "partition" ? a.query.candidates.length : a.counts.volumes.find((c) => c.kind === demo.kind).pairs;
+    const choicesOf = ["0", "1", "2", "3", "4+"];
+    const guess = await predict.ask({ kind: "choice", prompt: t(mode === "partition" ? "structures.ask" : "structures.ask_volumes"),
+      choices: choicesOf.map((c) => ({ id: c, label: c })) });
+    const answer = truth >= 4 ? "4+" : String(truth);
+    while (demo.i === k) await stepOnce();
+    const hits = mode === "partition" ? a.query.colliding.length : a.counts.exact.pairs;
+    predict.reveal({ right: guess === answer, answer, text: t("structures.told", { k: truth, hits }) });
+    if (demo.i < n) shell.setState("paused");
+  });
+  shell.controls.append(ask);
   shell.painter = (ctx, cam) => paint(ctx, cam, demo);
   reset();
   return demo;
@@ -213,4 +248,5 @@ function paint(ctx, cam, demo) {
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   const hit = upTo >= (demo.mode === "partition" ? 3 : 2) && (demo.mode === "partition" ? a.query.colliding.length : a.counts.exact.pairs) > 0;
   paintRobot(ctx, cam, demo.scene.robot, pose, { color: hit ? COLORS.collision : COLORS.sample, alpha: 0.35 });
+  demo.predict.paint(ctx, cam);
 }
