@@ -60,12 +60,14 @@ def start_server(runs: int, db: Path, extra_env: dict[str, str],
     else:
         cmd = [sys.executable, "-c", "import sys; from pathviz.web.app import serve; "
                "serve(host='127.0.0.1', port=0, db=sys.argv[1])", str(db)]
-    proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
-                            text=True)
+    log = db.with_suffix(".log").open("w+")
+    proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=log, text=True)
     line = proc.stdout.readline() if proc.stdout else ""
     if " at http://" not in line:
         proc.kill()
-        raise SystemExit(f"server did not start: {line!r}")
+        proc.wait(10)
+        log.seek(0)
+        raise SystemExit(f"server did not start: {line!r}\n{log.read()[-2000:]}")
     return proc, line.rsplit(" at ", 1)[1].strip().rstrip("/")
 
 
@@ -158,6 +160,20 @@ def pct(xs: list[float], p: float) -> float:
     return xs[min(len(xs) - 1, int(round(p / 100 * (len(xs) - 1))))]
 
 
+def cpu_seconds(pid: int) -> float:
+    """CPU time (user + system) of process ``pid`` and its children alive now, s (Linux /proc)."""
+    tick = os.sysconf("SC_CLK_TCK")
+    total = 0.0
+    for entry in Path("/proc").iterdir():
+        try:
+            fields = (entry / "stat").read_text().rsplit(")", 1)[1].split()
+        except (OSError, IndexError):
+            continue
+        if entry.name == str(pid) or fields[1] == str(pid):  # fields[1]: the parent's pid
+            total += (int(fields[11]) + int(fields[12])) / tick
+    return total
+
+
 def measure(args: argparse.Namespace, runs: int, extra: dict[str, str]) -> dict:
     """One server, ``runs`` streams at once: events delivered, wall time, REST latencies."""
     planner = "synthetic" if args.synthetic else "rrt"
@@ -175,17 +191,17 @@ def measure(args: argparse.Namespace, runs: int, extra: dict[str, str]) -> dict:
             stop_at = time.time() + args.seconds
             prober = mp.Process(target=probe, args=(base, args.probe_ms / 1000, stop_at, lat_q))
             prober.start()
-            t0 = time.perf_counter()
+            t0, cpu0 = time.perf_counter(), cpu_seconds(server.pid)
             url = base.replace("http://", "ws://") + "/ws/plan"
             results = asyncio.run(stream_all(url, runs, planner, params,
                                              time.monotonic() + args.seconds + 15))
-            wall = time.perf_counter() - t0
+            wall, cpu = time.perf_counter() - t0, cpu_seconds(server.pid) - cpu0
             lat = lat_q.get(timeout=30)
             prober.join(10)
         finally:
             server.terminate()
             server.wait(10)
-    return {"runs": runs, "planner": planner, "results": results, "wall": wall,
+    return {"runs": runs, "planner": planner, "results": results, "wall": wall, "cpu": cpu,
             "idle": idle_lat, "lat": lat, "total": sum(n for n, _, _ in results)}
 
 
@@ -197,6 +213,8 @@ def report(args: argparse.Namespace, m: dict) -> None:
         f"time_limit {args.seconds:g} s), statuses: {', '.join(statuses)}\n")
     out(f"events delivered: {total} in {wall:.2f} s = {total / wall:,.0f} events/s in total "
         f"(per run: min {min(n for n, _, _ in results)}, max {max(n for n, _, _ in results)})\n")
+    out(f"server CPU (with its worker processes): {m['cpu']:.1f} s = "
+        f"{total / max(m['cpu'], 1e-9):,.0f} events per CPU second\n")
     out(f"GET /api/planners idle:    p50 {statistics.median(idle_lat) * 1000:.1f} ms, "
         f"p99 {pct(idle_lat, 99) * 1000:.1f} ms ({len(idle_lat)} requests)\n")
     out(f"GET /api/planners loaded:  p50 {statistics.median(lat) * 1000:.1f} ms, "
@@ -218,16 +236,18 @@ def table(args: argparse.Namespace, extra: dict[str, str]) -> None:
             rate = m["total"] / m["wall"]
             p50, p99 = statistics.median(m["lat"]) * 1000, pct(m["lat"], 99) * 1000
             base = base or (rate, p99)
-            rows.append((runs, name, rate, p50, p99, rate / base[0], p99 / base[1]))
+            rows.append((runs, name, rate, m["total"] / max(m["cpu"], 1e-9), p50, p99,
+                         rate / base[0], p99 / base[1]))
     out = sys.stdout.write
     out(f"\n{m['planner']}, time_limit {args.seconds:g} s per stream, "
         f"{len(os.sched_getaffinity(0))} cores; REST = GET /api/planners every "
         f"{args.probe_ms:g} ms during the streams\n")
-    out("| streams | design | events/s delivered | REST p50 ms | REST p99 ms "
-        "| events/s vs in-process | p99 vs in-process |\n|---|---|---|---|---|---|---|\n")
-    for runs, name, rate, p50, p99, r_rate, r_p99 in rows:
-        out(f"| {runs} | {name} | {rate:,.0f} | {p50:.1f} | {p99:.1f} | {r_rate:.2f}x "
-            f"| {r_p99:.2f}x |\n")
+    out("| streams | design | events/s delivered | events per CPU s | REST p50 ms "
+        "| REST p99 ms | events/s vs in-process | p99 vs in-process |\n"
+        "|---|---|---|---|---|---|---|---|\n")
+    for runs, name, rate, per_cpu, p50, p99, r_rate, r_p99 in rows:
+        out(f"| {runs} | {name} | {rate:,.0f} | {per_cpu:,.0f} | {p50:.1f} | {p99:.1f} "
+            f"| {r_rate:.2f}x | {r_p99:.2f}x |\n")
 
 
 def main() -> None:

@@ -135,8 +135,8 @@ def _take(msg: tuple[Any, ...], runs: dict[int, Any], gate: ComputeGate,
 
 
 def _warm_up() -> None:
-    """Load the planners' kernels while the first runs may already come (a run's own robot
-    model is warmed before its clock starts in any case: :func:`pathviz.run.setup`)."""
+    """Load the planners' kernels (a run's own robot model would be warmed before its clock
+    starts in any case: :func:`pathviz.run.setup`)."""
     try:
         warm_up()
     except Exception as exc:  # the kernels then compile on first use
@@ -149,8 +149,8 @@ def main(conn: Connection, slots: int = 1) -> None:
     gate = ComputeGate(slots)
     outbox = _Outbox(conn)
     runs: dict[int, Any] = {}
+    _warm_up()  # before "ready": a server says it is ready once its kernels are
     outbox.send(("ready", os.getpid()))
-    threading.Thread(target=_warm_up, daemon=True, name="pathviz-warm-up").start()
     waiting = 0
     while True:
         if gate.waiting != waiting:
