@@ -71,7 +71,8 @@ def wait_gauge(les: Lesson) -> None:
 
 def test_the_page_loads_with_formulas_in_both_languages(lesson):
     page = lesson.page
-    assert page.locator("main .katex").count() > 0 and page.locator("main .katex-error").count() == 0
+    assert page.locator("main .katex").count() > 0
+    assert page.locator("main .katex-error").count() == 0
     cs = lesson.page.context.new_page()
     try:
         cs.goto(lesson.base + url_of("trailer", "cs"))
@@ -97,7 +98,8 @@ def test_reversing_grows_the_hitch_and_the_gauge_follows(demo):
     assert seen == sorted(seen) and seen[-1] > 1.5 * seen[0]  # reverse: it diverges
     assert "grows" in demo.page.text_content(f"#{DEMO} .narration")
     now = gauge(demo)
-    assert now["aria-valuetext"] == f"hitch angle {float(now['aria-valuenow']):.1f}°, jack-knife limit ±60°"
+    deg = float(now["aria-valuenow"] or "nan")
+    assert now["aria-valuetext"] == f"hitch angle {deg:.1f}°, jack-knife limit ±60°"
 
 
 def test_forwards_the_hitch_settles(demo):
@@ -126,7 +128,7 @@ def test_the_drive_matches_an_independent_integration(demo):
     poses = demo.demo(DEMO, "d.poses")
     params = {"wheelbase": 2.6, "hitch_offset": 1.0, "hitch_length": 3.0}
     assert len(log) == STEP * len(plan) and len(poses) == len(log) + 1
-    # The controls the keys set: reverse straight; 15 degrees left; forwards 10 right; reverse straight.
+    # The controls the keys set: reverse straight; 15 degrees left; forwards 10 right; reverse.
     phis = [0, 15, -10, 0]
     speeds = [-1, -1, 1, -1]
     q = START
@@ -186,9 +188,11 @@ def test_the_planner_demo_streams_the_search_with_the_hitch_of_each_node(lesson)
         lesson.click(plan, "demo-step")
         page.wait_for_selector(f"#{plan}:not([data-steps='{before}'])", timeout=30_000)
         lines.append(lesson.current_line("alg-trailer-hybrid"))
-        last = lesson.demo(plan, "d.sr.run.events.slice(0, d.sr.run.cursor).filter((e) => e.type === 'node').pop().pose")
+        last = lesson.demo(plan, "d.sr.run.events.slice(0, d.sr.run.cursor)"
+                                 ".filter((e) => e.type === 'node').pop().pose")
         hitches.append(last[3])
-        assert float(page.get_attribute(f"#{plan}", "data-hitch") or "nan") == pytest.approx(last[3])
+        shown = float(page.get_attribute(f"#{plan}", "data-hitch") or "nan")
+        assert shown == pytest.approx(last[3])
         now = float(page.get_attribute(f"#{plan} [role=meter]", "aria-valuenow") or "nan")
         assert now == pytest.approx(math.degrees(last[3]), abs=0.051)
     # the root, the first node popped, then the nodes its primitives reach
