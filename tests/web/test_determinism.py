@@ -35,6 +35,21 @@ def small_scene(model: str) -> dict[str, Any]:
             "start": [1.5, 1.5, 0.0], "goal": [8.5, 8.5, 1.5707963]}
 
 
+# The car with a trailer, for the planners that plan for it (small bodies to fit the scene).
+TRAILER = {"turning_radius": 1.0, "trailer": {
+    "hitch_offset": 0.2, "hitch_length": 0.6, "max_hitch_angle": 1.0,
+    "footprint": [[-0.2, -0.2], [0.3, -0.2], [0.3, 0.2], [-0.2, 0.2]]}}
+TRAILER_RUNS = [("rrt", {"range": 3.0}), ("rrt-connect", {}), ("est", {"bidirectional": True}),
+                ("est", {"bidirectional": False}), ("hybrid-astar", {})]
+
+
+def trailer_scene() -> dict[str, Any]:
+    scene = small_scene("holonomic")
+    scene["robot"] = {"model": "trailer", "footprint": SQUARE, **TRAILER}
+    scene.update(start=[1.5, 1.5, 0.0, 0.0], goal=[8.5, 8.5, 1.5707963, 0.0])
+    return scene
+
+
 def test_every_planner_is_covered():
     assert {name for name, _ in PLANNER_RUNS + CAR_RUNS + GRAPH_RUNS} == set(PLANNERS)
 
@@ -106,3 +121,25 @@ def test_graph_planners_agree_and_ignore_the_seed(client, talk, helpers, model, 
     assert helpers.strip_times(helpers.reference(scene, planner, params, 8)) == lib
     other = helpers.reference(scene, planner, {**params, "search": "dijkstra"}, 7)
     assert helpers.strip_times(other) != lib  # the search shows in the events
+
+
+@pytest.mark.parametrize(("planner", "extra"), TRAILER_RUNS,
+                         ids=["rrt", "rrt-connect", "est-two-trees", "est-one-tree",
+                              "hybrid-astar"])
+def test_trailer_runs_agree(client, talk, helpers, planner, extra):
+    scene, params = trailer_scene(), {**BUDGET, **extra}
+    lib = helpers.strip_times(helpers.reference(scene, planner, params, 7))
+    assert lib[-1]["type"] == "finished" and lib[-1]["status"] == "solved", lib[-1]
+    solution = next(e for e in lib if e["type"] == "solution")
+    assert len(solution["end"]) == 4 and solution["goal_error"]["hitch"] <= 0.1
+    r = client.post("/api/plan", json={"scenario": scene, "planner": planner, "params": params,
+                                       "seed": 7, "include_tree": True})
+    assert r.status_code == 200, r.text
+    assert helpers.strip_times(r.json()["tree"]) == lib
+    assert r.json()["solution"]["goal_error"] == solution["goal_error"]
+    with client.websocket_connect("/ws/plan") as ws:
+        t = talk(ws)
+        t.send(type="plan", scenario=scene, planner=planner, params=params, seed=7)
+        assert helpers.strip_times(helpers.events_of(t.run_to_end())) == lib
+    other = helpers.strip_times(helpers.reference(scene, planner, params, 8))
+    assert (other == lib) == (planner == "hybrid-astar")  # only the lattice search ignores it
