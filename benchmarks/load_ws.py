@@ -115,7 +115,7 @@ def probe(base: str, every_s: float, stop_at: float, out: mp.Queue) -> None:
     lat: list[float] = []
     with httpx.Client(base_url=base, timeout=5) as c:
         c.get("/api/planners")
-        while time.time() < stop_at:
+        while time.time() < stop_at or len(lat) < 5:  # a few even on a slow start
             t0 = time.perf_counter()
             r = c.get("/api/planners")
             lat.append(time.perf_counter() - t0)

@@ -51,21 +51,17 @@ def chromium(chromium_path: str) -> Iterator[Any]:
         browser.close()
 
 
-@pytest.fixture(scope="session")
-def live_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
-    """The app on 127.0.0.1 at a free port, in a thread; yields its base URL."""
+def run_server(app: Any, lifespan: str = "off", start_s: float = 15.0) -> Iterator[str]:
+    """Serve ``app`` on 127.0.0.1 at a free port, in a thread; yields its base URL (with
+    ``lifespan`` "on", once the app's start-up has run)."""
     import uvicorn
 
-    from pathviz.web.app import create_app
-    from pathviz.web.settings import Settings
-
-    db = tmp_path_factory.mktemp("db") / "pathviz.db"
-    config = uvicorn.Config(create_app(Settings(db_path=db)), host="127.0.0.1", port=0,
-                            log_level="warning", lifespan="off")
+    config = uvicorn.Config(app, host="127.0.0.1", port=0, log_level="warning",
+                            lifespan=lifespan)
     server = uvicorn.Server(config)
     thread = threading.Thread(target=server.run, name="live-server", daemon=True)
     thread.start()
-    deadline = time.monotonic() + 15
+    deadline = time.monotonic() + start_s
     while not server.started:
         if not thread.is_alive() or time.monotonic() > deadline:
             pytest.fail("the live server did not start")
@@ -74,6 +70,16 @@ def live_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
     yield f"http://127.0.0.1:{port}"
     server.should_exit = True
     thread.join(timeout=10)
+
+
+@pytest.fixture(scope="session")
+def live_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
+    """The app on 127.0.0.1 at a free port, in a thread; yields its base URL."""
+    from pathviz.web.app import create_app
+    from pathviz.web.settings import Settings
+
+    db = tmp_path_factory.mktemp("db") / "pathviz.db"
+    yield from run_server(create_app(Settings(db_path=db)))
 
 
 @pytest.fixture()

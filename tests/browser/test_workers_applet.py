@@ -3,8 +3,6 @@ and steps as in-process, with the library's events."""
 
 from __future__ import annotations
 
-import threading
-import time
 from collections.abc import Iterator
 
 import pytest
@@ -15,26 +13,13 @@ pytestmark = pytest.mark.browser
 @pytest.fixture(scope="module")
 def live_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
     """This module's server: one worker process, started with the app's lifespan."""
-    import uvicorn
-
     from pathviz.web.app import create_app
     from pathviz.web.settings import Settings
 
+    from .conftest import run_server
+
     db = tmp_path_factory.mktemp("db") / "pathviz.db"
-    config = uvicorn.Config(create_app(Settings(db_path=db, workers=1)), host="127.0.0.1",
-                            port=0, log_level="warning", lifespan="on")
-    server = uvicorn.Server(config)
-    thread = threading.Thread(target=server.run, name="live-server-workers", daemon=True)
-    thread.start()
-    deadline = time.monotonic() + 90
-    while not server.started:  # after the lifespan: the worker is ready
-        if not thread.is_alive() or time.monotonic() > deadline:
-            pytest.fail("the live server did not start")
-        time.sleep(0.05)
-    port = server.servers[0].sockets[0].getsockname()[1]
-    yield f"http://127.0.0.1:{port}"
-    server.should_exit = True
-    thread.join(timeout=20)
+    yield from run_server(create_app(Settings(db_path=db, workers=1)), "on", start_s=90.0)
 
 
 def library_events(scene: dict, planner: str, params: dict, seed: int) -> list[dict]:
