@@ -9,6 +9,7 @@ import shapely
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from pathviz.combinatorial import voronoi
 from pathviz.combinatorial.retraction import retract, roadmap
 from pathviz.combinatorial.voronoi import MAX_SAMPLES, diagram, free_space, sample_boundary
 
@@ -75,6 +76,16 @@ def test_bound_shrinks_with_the_spacing():
         worst.append(float((dist[1] - dist[0]).max()))
         assert worst[-1] <= spacing**2 / (8 * 0.2) + 1e-9  # h^2 / (8 D), with D >= r
     assert worst[0] > worst[1] > worst[2]
+
+
+def test_a_triangulation_that_is_not_delaunay_is_caught():
+    rhombus = np.array([[0.0, 0.0], [1.0, 0.2], [2.0, 0.0], [1.0, -0.2]])
+    for tri, delaunay in (([[0, 1, 2], [0, 2, 3]], False), ([[0, 1, 3], [1, 2, 3]], True)):
+        tri = np.array(tri)
+        pair, tris = voronoi._ridges(tri)
+        assert voronoi._locally_delaunay(rhombus, tri, pair, tris).all() == delaunay
+        centre = voronoi._circumcentres(rhombus, tri)
+        assert voronoi._empty(rhombus, tri, centre).all() == delaunay
 
 
 def test_corners_are_samples_on_both_sides():

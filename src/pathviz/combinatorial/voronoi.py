@@ -7,8 +7,9 @@ points farthest from the obstacles around them (Choset et al. 2005, 5.4; LaValle
 exactly, its arcs are straight lines and parabolas.
 
 The stated approximation. Every side is sampled at spacing at most ``h`` (its ends included),
-and the Voronoi diagram of the samples (the dual of their Delaunay triangulation, GEOS's, with
-its circumcentres computed here) is kept only on ridges between samples of *different* sides
+and the Voronoi diagram of the samples (the dual of their Delaunay triangulation: GEOS's
+triangles, each checked to have no sample inside its circumcircle, with the circumcentres
+computed here) is kept only on ridges between samples of *different* sides
 (a sample at a corner belongs to both its sides). Each kept ridge is a straight segment whose
 points have two nearest samples ``a`` and ``b`` at a common distance ``d`` and no sample nearer.
 A point's true distance ``D`` to the boundary is at most ``d`` (samples lie on it), and its
@@ -20,6 +21,14 @@ two sides of ``a`` and ``b`` are both within ``[D, d]`` of the point, no site is
     eps(d) = d - sqrt(d^2 - h^2 / 4)   (at most h / 2, and h^2 / (8 D) for D >= h / 2),
 
 which :meth:`Diagram.error_bound` returns and the tests check at every vertex.
+
+Pruning. A ridge is also kept only if its two samples are more than ``h`` apart. Samples of one
+convex obstacle that are both within ``d`` of a point outside it lie in a cap of the disc of
+radius ``d`` whose chord is at most ``2 sqrt(d^2 - D^2) <= h`` long, so at most ``h`` apart:
+when the obstacles are convex and apart, every point kept has its two nearest samples on
+different obstacles (or sides of the bounds). What goes is the sampling's whiskers at acute
+corners, and pieces where two obstacles come within ``h`` (too narrow for the disc anyway when
+``h <= 2 r``, as the default ``h = r / 2``).
 
 Clearance. A disc of radius ``r`` centred on the diagram is free where ``D > r``; the kept ridges
 are cut where ``d`` falls to ``r_plus = sqrt(r^2 + h^2 / 4)`` (which gives ``D >= r``): the
@@ -139,6 +148,37 @@ def _circumcentres(p: NDArray[np.float64], tri: NDArray[np.int64]) -> NDArray[np
     return a + np.stack([ux, uy], axis=1)
 
 
+def _locally_delaunay(p: NDArray[np.float64], tri: NDArray[np.int64], pair: NDArray[np.int64],
+                      tris: NDArray[np.int64]) -> NDArray[np.bool_]:
+    """For each edge ``pair`` between triangles ``tris``: whether the far corner of the second
+    lies outside the first's circumcircle (all true: the triangulation is Delaunay)."""
+    a, b = p[pair[:, 0]], p[pair[:, 1]]
+    c = p[tri[tris[:, 0]].sum(1) - pair.sum(1)]
+    d = p[tri[tris[:, 1]].sum(1) - pair.sum(1)]
+    u, v, w = a - d, b - d, c - d
+    lift = [(q * q).sum(1) for q in (u, v, w)]
+    det = (u[:, 0] * (v[:, 1] * lift[2] - lift[1] * w[:, 1])
+           - u[:, 1] * (v[:, 0] * lift[2] - lift[1] * w[:, 0])
+           + lift[0] * (v[:, 0] * w[:, 1] - v[:, 1] * w[:, 0]))
+    ab, ac = b - a, c - a
+    turn = np.sign(ab[:, 0] * ac[:, 1] - ab[:, 1] * ac[:, 0])
+    scale = np.max([lift[0], lift[1], lift[2]], axis=0) ** 2
+    return det * turn <= 1e-9 * scale
+
+
+def _empty(p: NDArray[np.float64], tri: NDArray[np.int64],
+           centre: NDArray[np.float64]) -> NDArray[np.bool_]:
+    """Whether each triangle's circumcircle holds no sample nearer its centre than its corners
+    (GEOS's triangulation of near-degenerate samples is not always Delaunay: a ridge is kept
+    only between two triangles that are, so it is a true edge of the samples' diagram)."""
+    radius = np.hypot(*(centre - p[tri[:, 0]]).T)
+    ok = np.isfinite(radius)
+    near = np.full(len(tri), -np.inf)
+    _, near[ok] = shapely.STRtree(shapely.points(p)).query_nearest(
+        shapely.points(centre[ok]), return_distance=True, all_matches=False)
+    return ok & (near >= radius * (1 - 1e-9))
+
+
 def _ridges(tri: NDArray[np.int64]) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
     """Delaunay edges shared by two triangles: sample pairs (R, 2) and triangle pairs (R, 2)."""
     e = np.sort(np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]]), axis=1)
@@ -173,6 +213,10 @@ def diagram(bounds: NDArray[np.float64] | list[float], obstacles: list[NDArray[n
     real = (pair < len(pts)).all(axis=1)
     la, lb = lab[np.minimum(pair[:, 0], len(pts) - 1)], lab[np.minimum(pair[:, 1], len(pts) - 1)]
     apart = ((la[:, :, None] != lb[:, None, :]).all(axis=(1, 2))) & real
+    if not _locally_delaunay(allp, tri, pair, tris).all():  # then check every circle
+        apart &= _empty(allp, tri, centre)[tris].all(axis=1)
+    # Samples more than h apart (see the module's text: no whiskers of one convex obstacle).
+    apart &= ((allp[pair[:, 0]] - allp[pair[:, 1]]) ** 2).sum(1) > spacing**2
     pair, tris = pair[apart], tris[apart]
     return _clip(free, pts, pair, centre[tris[:, 0]], centre[tris[:, 1]], tris, radius, spacing,
                  len(pts))
