@@ -181,7 +181,7 @@ const STRINGS = {
     "key.presenter": "Režim promítání: celá obrazovka, velká kresba (M nebo Esc ho ukončí)",
     "msg.no_path_exists": "cesta neexistuje",
     // a car with a trailer: the node trailers overlay and the hitch-angle gauge (trailer_room.js)
-    "trailers": "Přívěsy", "trailers.title": "Vykreslit přívěs v každém uzlu stromů (T)",
+    "trailers": "Přívěsy v uzlech", "trailers.title": "Vykreslit přívěs v každém uzlu stromů (T)",
     "key.overlayTrailers": "Překryv: přívěs v každém uzlu (auto s přívěsem)",
     "hitch.title": "Úhel závěsu", "hitch.label": "Úhel závěsu",
     "hitch.text": "úhel závěsu {deg}°, mez zalomení ±{lim}°", "hitch.short": "β {deg}° z ±{lim}°",

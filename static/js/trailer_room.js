@@ -1,6 +1,6 @@
-// What the applet shows for a car with a trailer: the hitch-angle gauge over the scene (the robot
-// driving along the path while "drive" runs, else the start pose) and the "trailers" overlay
-// button (the trailer at every tree node). Both are hidden for the other robots. Built once at
+// What the applet shows for a car with a trailer, in a box over the scene hidden for the other
+// robots: the hitch-angle gauge (the robot driving along the path while "drive" runs, else the
+// start pose) and the "trailers" overlay button (the trailer at every tree node). Built once at
 // boot; main.js merges the commands into its own and calls update(state) every frame.
 
 import { HitchGauge } from "./hitch_gauge.js";
@@ -25,7 +25,8 @@ const WORDS = {
 export function trailerRoom(root, app) {
   const box = root.querySelector("#hitch-box");
   const gauge = new HitchGauge(box, WORDS);
-  const button = root.querySelector("[data-overlay=trailers]");
+  const button = box.querySelector("[data-overlay=trailers]");
+  box.append(button); // below the gauge
   let shownFor = null;
   return {
     gauge,
@@ -39,7 +40,6 @@ export function trailerRoom(root, app) {
       if (Boolean(trailer) !== shownFor) {
         shownFor = Boolean(trailer);
         box.hidden = !trailer;
-        if (button) button.hidden = !trailer;
       }
       if (!trailer) return;
       const pose = state.drive?.pose ?? state.scenario.start;
