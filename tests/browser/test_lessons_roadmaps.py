@@ -171,10 +171,14 @@ def test_quadtree_depth_and_cell_states(lesson):
     demo = "demo-quadtree"
     lesson.wait_state(demo, "idle")
     fast(lesson, demo)
-    lesson.click(demo, "demo-predict")
+    # by keyboard alone: Enter on Predict, Tab to the answer (the first choice has the focus), Enter
+    lesson.page.focus(f"#{demo} .demo-predict")
+    lesson.page.keyboard.press("Enter")
     lesson.page.wait_for_selector(f"#{demo} .predict[data-state=asking]")
     truth = quarter_state(lesson.demo(demo, "d.ask.polygon"), 4)
-    lesson.page.click(f"#{demo} .predict-choice[data-choice={truth}]")
+    for _ in range(["free", "full", "mixed"].index(truth)):
+        lesson.page.keyboard.press("Tab")
+    lesson.page.keyboard.press("Enter")
     assert lesson.result(demo) == "right"
     shot(lesson, demo, "lesson-cell-decomposition-quadtree-predict")
     lesson.click(demo, "demo-run")
