@@ -122,5 +122,17 @@ def test_too_much_work_is_413_at_the_field(client, monkeypatch):
     monkeypatch.setattr("pathviz.web.structures.MAX_PAIRS", 10 * len(MAZE["obstacles"]))
     r = _post(client, "/counts", {"scenario": MAZE, "poses": [MAZE["start"]] * 11})
     assert r.status_code == 413 and r.json()["detail"][0]["loc"] == ["poses"]
+    assert r.json()["detail"][0]["type"] == "structures.pairs"
     r = _post(client, "/counts", {"scenario": MAZE, "poses": [MAZE["start"]] * 5001})
     assert r.status_code == 422 and r.json()["detail"][0]["loc"] == ["poses"]
+
+
+def test_refusals_have_codes_and_czech(client):
+    r = client.post("/api/structures?lang=cs", json={"scenario": MAZE, "kind": "grid",
+                                                     "params": {"cell": 0.01}})
+    item = r.json()["detail"][0]
+    assert r.status_code == 413 and item["type"] == "structures.grid_cells"
+    assert item["msg"].startswith("buněk by bylo 16000000, nejvýše smí být 40000")
+    r = client.post("/api/structures?lang=cs", json={"scenario": MAZE, "kind": "hgrid",
+                                                     "params": {"cell": 0.01}})
+    assert r.json()["detail"][0]["type"] == "structures.level_cells"

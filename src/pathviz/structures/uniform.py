@@ -28,7 +28,7 @@ def grid_boxes(bounds: NDArray[np.float64], cell: float) -> tuple[NDArray[np.flo
     nx = max(1, math.ceil((x1 - x0) / cell - 1e-9))
     ny = max(1, math.ceil((y1 - y0) / cell - 1e-9))
     if nx * ny > MAX_CELLS:
-        raise TooManyCells(f"{nx} x {ny} = {nx * ny} cells, at most {MAX_CELLS}: a larger cell")
+        raise TooManyCells(f"{nx * ny} cells, at most {MAX_CELLS}: a larger cell")
     gx, gy = np.meshgrid(np.arange(nx), np.arange(ny))
     ix, iy = gx.ravel(), gy.ravel()
     boxes = np.column_stack([x0 + ix * cell, y0 + iy * cell,

@@ -140,6 +140,11 @@ ERRORS: dict[str, str] = {
     "roadmap.evicted": "the server's memory for kept roadmaps was needed for a newer one",
     "roadmap.overdue": "a query on it did not stop in time",
     "pose.values": "a pose of the {model} robot has {n} numbers, not {m}",
+    # collision structures (pathviz.structures, POST /api/structures...)
+    "structures.grid_cells": "{n} cells, at most {max}: a larger cell",
+    "structures.level_cells": "the finest level has {n} cells, at most {max}: a larger cell",
+    "structures.tree_cells": "more than {max} cells: a higher split threshold or a smaller depth",
+    "structures.pairs": "{n} poses times {m} obstacles is {pairs} pairs, at most {max}",
     # a reason about a field inside a message (``speed: must be ...``): last, it matches much
     "at.field": "{where}: {reason}",
 }

@@ -123,6 +123,10 @@ ERRORS: dict[str, str] = {
     "roadmap.evicted": "paměť serveru pro uchované cestovní mapy potřebovala novější mapa",
     "roadmap.overdue": "dotaz na ni se včas nezastavil",
     "pose.values": "počet čísel v konfiguraci robota {model}: má být {n}, ne {m}",
+    "structures.grid_cells": "buněk by bylo {n}, nejvýše smí být {max}: zvolte větší buňku",
+    "structures.level_cells": "nejjemnější úroveň by měla {n} buněk, nejvýše smí mít {max}: zvolte větší buňku",
+    "structures.tree_cells": "víc než {max} buněk: zvolte vyšší práh dělení nebo menší hloubku",
+    "structures.pairs": "{n} konfigurací krát {m} překážek je {pairs} dvojic, nejvýše smí být {max}",
     "at.field": "{where}: {reason}",
 }
 
