@@ -127,8 +127,10 @@ class Nginx:
 
 
 @contextmanager
-def deployed(db: str, folder: Path) -> Iterator[dict[str, Any]]:
-    """Two pathviz processes on the database ``db``, nginx in front: their addresses."""
+def deployed(db: str, folder: Path, env: dict[str, str] | None = None
+             ) -> Iterator[dict[str, Any]]:
+    """Two pathviz processes on the database ``db`` (``env`` added to their environment),
+    nginx in front: their addresses."""
     if shutil.which("nginx") is None and not os.path.exists("/usr/sbin/nginx"):
         msg = "nginx is not installed (apt-get install -y nginx)"
         if os.environ.get("CI"):
@@ -137,7 +139,8 @@ def deployed(db: str, folder: Path) -> Iterator[dict[str, Any]]:
     a, b, proxy = free_ports(3)
     # one planner worker process each (PATHVIZ_WORKERS): the runs take the serving path, and
     # not every core's worker starts at once on a small machine
-    procs = [start_pathviz(port, db, folder, {"PATHVIZ_WORKERS": "1"}) for port in (a, b)]
+    procs = [start_pathviz(port, db, folder, {"PATHVIZ_WORKERS": "1", **(env or {})})
+             for port in (a, b)]
     nginx = Nginx(folder / "nginx", site_conf(proxy, [a, b]))
     try:
         for proc, port in zip(procs, (a, b), strict=True):

@@ -4,17 +4,19 @@ sharing one PostgreSQL database, nginx on a third port in front of them (WebSock
 A scene saved through either process (or the proxy) loads through the other; both processes
 answer through the proxy; a run streams through the proxy with the events a direct connection
 gets for the same seed; the proxy keeps the Host, so a page from another site still cannot
-open a socket; the load (``/metrics``) is scraped at each process, not through the proxy.
+open a socket; a client cannot pass for others through X-Forwarded-For; the load
+(``/metrics``) is scraped at each process, not through the proxy.
 """
 
 from __future__ import annotations
 
 import json
+from contextlib import ExitStack
 from typing import Any
 
 import httpx
 import pytest
-from websockets.exceptions import InvalidStatus
+from websockets.exceptions import ConnectionClosed, InvalidStatus
 from websockets.sync.client import connect
 
 from deploy import deployed
@@ -22,11 +24,13 @@ from pathviz.web.catalog import example_json
 
 pytestmark = pytest.mark.timeout(300)  # a loaded machine takes a minute or more to start them
 PARAMS = {"max_nodes": 300, "time_limit": 5.0}
+SOCKETS = 2  # WebSockets per client address and process
 
 
 @pytest.fixture(scope="module")
 def deployment(postgres, tmp_path_factory):
-    with deployed(postgres.url("deploy"), tmp_path_factory.mktemp("deployment")) as addresses:
+    env = {"PATHVIZ_MAX_SOCKETS_PER_CLIENT": str(SOCKETS)}
+    with deployed(postgres.url("deploy"), tmp_path_factory.mktemp("deployment"), env) as addresses:
         yield addresses
 
 
@@ -94,3 +98,23 @@ def test_metrics_are_scraped_at_each_process_not_through_the_proxy(deployment):
     for host in (deployment["a"], deployment["b"]):
         r = httpx.get(f"http://{host}/metrics", timeout=10)
         assert r.status_code == 200 and "# TYPE" in r.text
+
+
+def test_a_client_cannot_lift_its_socket_cap_by_naming_another_address(deployment):
+    """nginx sets X-Forwarded-For to the client's address: a header of the client's own naming
+    addresses does not make it many clients. Five sockets from here spread over the two
+    processes; the one that gets a third closes it (1013) as it would without the header."""
+    proxy, refused = deployment["proxy"], 0
+    with ExitStack() as held:
+        sockets = [held.enter_context(connect(
+            f"ws://{proxy}/ws/plan", open_timeout=10,
+            additional_headers={"X-Forwarded-For": f"203.0.113.{k}"}))
+            for k in range(2 * SOCKETS + 1)]
+        for ws in sockets:
+            try:
+                ws.send(json.dumps({"type": "ping"}))
+                assert json.loads(ws.recv(timeout=10)) == {"type": "pong"}
+            except ConnectionClosed as closed:
+                assert closed.rcvd is not None and closed.rcvd.code == 1013
+                refused += 1
+    assert refused == 1
