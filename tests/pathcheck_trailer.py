@@ -37,7 +37,7 @@ from pathcheck import (
 )
 
 __all__ = ["trailer_problems", "trailer_poses", "integrate_hitch", "motion_problems_of",
-           "bodies_collide", "HITCH_TOL", "STEP"]
+           "bodies_collide", "trailer_event_problems", "HITCH_TOL", "STEP"]
 
 HITCH_TOL = 0.01  # radians
 STEP = 0.01  # metres of rear-axle travel per Runge-Kutta step
@@ -220,3 +220,26 @@ def bodies_collide(scenario: Any, poses: np.ndarray) -> np.ndarray:
     poses = np.atleast_2d(np.asarray(poses, dtype=float))
     return (collides(scenario, spec.car, poses[:, :3])
             | collides(scenario, spec.trailer, trailer_poses(poses, spec.a, spec.d)))
+
+
+def trailer_event_problems(scenario: Any, events: list[Any]) -> list[str]:
+    """Every node's motion drivable from its parent (hitch included); nodes free; every
+    jack-knife rejection really past the limit."""
+    poses: dict[tuple[int, int], np.ndarray] = {}
+    out: list[str] = []
+    limit = scenario.robot.trailer.max_hitch_angle
+    for e in events:
+        if e.type == "node":
+            assert len(e.pose) == 4
+            poses[int(e.tree), e.id] = e.pose
+            if e.parent is not None and e.path is not None:
+                ends = (poses[int(e.tree), e.parent], e.pose)
+                frm, to = ends[::-1] if int(e.tree) == 1 else ends  # goal tree: into the node
+                out += motion_problems_of(scenario, e.path.to_dict(), frm, to,
+                                          f"node {e.tree}:{e.id}")
+        elif e.type == "rejected" and e.obstacle == -2:  # the hitch passed its limit
+            if abs(e.where[3]) <= limit:
+                out.append(f"a jack-knife rejection at hitch {e.where[3]:.4f} within the limit")
+    if bodies_collide(scenario, np.array(list(poses.values()))).any():
+        out.append("a node collides")
+    return out

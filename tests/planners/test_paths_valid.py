@@ -16,6 +16,7 @@ import pytest
 
 from helpers import example_as
 from pathcheck import Robot, collides, edge_problems, path_problems
+from pathcheck_trailer import trailer_event_problems
 from pathviz import collision
 from pathviz.events import (
     EdgeAdded,
@@ -30,6 +31,7 @@ from pathviz.events import (
 )
 from pathviz.planners.base import solution_event
 from pathviz.run import run_setup, setup
+from pathviz.scenario import parse_scenario
 
 VARIANTS: dict[str, tuple[str, dict[str, Any]]] = {
     "prm": ("prm", {}),
@@ -115,7 +117,7 @@ def run(scenario: Any, variant: str, seed: int, params: dict[str, Any]
     raw = events[-2] if len(events) > 1 else None
     if not isinstance(raw, SolutionFound):
         return events, None
-    return events, solution_event(s.space, list(raw.paths), True)
+    return events, solution_event(s.space, list(raw.paths), True, goal=s.problem.goal)
 
 
 def assert_valid(scenario: Any, variant: str, seed: int, res: float) -> None:
@@ -155,6 +157,30 @@ def test_car_planners_paths_are_valid(name: str, model: str, variant: str) -> No
 @pytest.mark.parametrize("name,model", GRAPH_CASES)
 def test_graph_planners_paths_are_valid(name: str, model: str, variant: str) -> None:
     test_paths_are_valid(name, model, variant)
+
+
+TRAILER_VARIANTS = ["rrt", "rrt-connect", "est", "est-one-tree", "hybrid-astar"]
+
+
+@pytest.mark.parametrize("variant", TRAILER_VARIANTS)
+def test_trailer_paths_are_valid(variant: str) -> None:
+    """The car with a trailer (small bodies, the block of the determinism scene): raw paths (they
+    are not shortcut) through the trailer check, and every streamed motion driven again."""
+    scenario = parse_scenario({
+        "name": "trailer_block", "bounds": [0, 0, 10, 10],
+        "obstacles": [[[4, 3.5], [6, 3.5], [6, 6.5], [4, 6.5]]],
+        "robot": {"model": "trailer", "footprint": [[0.3, -0.25], [0.3, 0.25], [-0.3, 0.25],
+                                                    [-0.3, -0.25]], "turning_radius": 1.0,
+                  "trailer": {"hitch_offset": 0.2, "hitch_length": 0.6, "max_hitch_angle": 1.0,
+                              "footprint": [[-0.2, -0.2], [0.3, -0.2], [0.3, 0.2], [-0.2, 0.2]]}},
+        "start": [1.5, 1.5, 0.0, 0.0], "goal": [8.5, 8.5, 1.5707963, 0.0]})
+    for seed, res in RUNS:
+        events, short = run(scenario, variant, seed, {"resolution": res, "max_nodes": 3000})
+        raw = events[-2]
+        assert events[-1].status is Status.SOLVED and isinstance(raw, SolutionFound), seed
+        assert path_problems(scenario, raw.to_dict(), res) == [], seed
+        assert short is not None and short.paths == raw.paths  # kept as found
+        assert trailer_event_problems(scenario, events) == [], seed
 
 
 @pytest.mark.parametrize("variant", sorted(VARIANTS))

@@ -12,11 +12,10 @@ import numpy as np
 import pytest
 
 from pathcheck import path_problems
-from pathcheck_trailer import bodies_collide, motion_problems_of
-from pathviz.events import EdgeRejected, Event, NodeAdded, SolutionFound, Status, TreeId
+from pathcheck_trailer import trailer_event_problems
+from pathviz.events import Event, SolutionFound, Status
 from pathviz.run import run_setup, setup
 from pathviz.scenario import ScenarioError, load_example, parse_scenario
-from pathviz.space import JACKKNIFE
 from pathviz.web.i18n.reasons import localize
 
 BAY = load_example("trailer_loading_bay")
@@ -46,29 +45,6 @@ def run(scenario: Any, planner: str, seed: int) -> list[Event]:
     return _RUNS[key]
 
 
-def event_problems(scenario: Any, events: list[Event]) -> list[str]:
-    """Every node's motion drivable from its parent (hitch included); nodes free; every
-    jack-knife rejection really past the limit."""
-    poses: dict[tuple[int, int], np.ndarray] = {}
-    out: list[str] = []
-    limit = scenario.robot.trailer.max_hitch_angle
-    for e in events:
-        if isinstance(e, NodeAdded):
-            assert len(e.pose) == 4
-            poses[int(e.tree), e.id] = e.pose
-            if e.parent is not None and e.path is not None:
-                ends = (poses[int(e.tree), e.parent], e.pose)
-                frm, to = ends[::-1] if e.tree is TreeId.GOAL else ends
-                out += motion_problems_of(scenario, e.path.to_dict(), frm, to,
-                                          f"node {e.tree}:{e.id}")
-        elif isinstance(e, EdgeRejected) and e.obstacle == JACKKNIFE:
-            if abs(e.where[3]) <= limit:
-                out.append(f"a jack-knife rejection at hitch {e.where[3]:.4f} within the limit")
-    if bodies_collide(scenario, np.array(list(poses.values()))).any():
-        out.append("a node collides")
-    return out
-
-
 @pytest.mark.parametrize(("planner", "scenario", "seed"), CASES,
                          ids=["rrt-bay-1", "rrt-bay-2", "est-block", "rrt-connect-open",
                               "hybrid-astar-open"])
@@ -79,7 +55,7 @@ def test_trailer_paths_pass_the_independent_check(planner: str, scenario: Any, s
     assert isinstance(sol, SolutionFound)
     d = sol.to_dict()
     assert path_problems(scenario, d, 0.1) == []
-    assert event_problems(scenario, events) == []
+    assert trailer_event_problems(scenario, events) == []
     err = d["goal_error"]
     assert d["end"] == d["poses"][-1] and err["position"] <= 0.5 and err["hitch"] <= 0.1
     assert err["heading"] <= 0.1 and len(d["segments"][0]["start"]) == 4

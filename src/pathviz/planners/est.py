@@ -15,7 +15,7 @@ import numpy as np
 from pathviz.events import NodeExpanded, SampleDrawn, TreeId, TreesConnected
 from pathviz.params import Param
 from pathviz.planners.base import COMMON_PARAMS, RANGE, Extend, Planner, Solve, add_root, tree_for
-from pathviz.planners.propagation import GOAL_TOLERANCE, arrives, bridge, to_goal
+from pathviz.planners.propagation import GOAL_TOLERANCE, bridge, link, to_goal
 from pathviz.planners.tree import Tree, join
 from pathviz.problem import Problem, Termination
 from pathviz.space import PlanningSpace
@@ -97,11 +97,16 @@ class EST(Planner):
             target, _ = other.nearest(t.pose(new))
             other_pose = other.pose(target)
         q_new = t.pose(new)
-        path = space.steer(q_new, other_pose) if t.forward else space.steer(other_pose, q_new)
-        if path is None or path.cost > self.p["range"]:
-            return None
-        if not space.exact_steering and not arrives(self, path, q_new if not t.forward
-                                                    else other_pose):
+        ends = (q_new, other_pose) if t.forward else (other_pose, q_new)
+        if not space.exact_steering:
+            if t.forward:  # the start tree's nodes try the goal region first
+                done = yield from to_goal(self, space, t, new, problem.goal)
+                if done is not None:
+                    return done
+            path = link(self, space, *ends)
+        else:
+            path = space.steer(*ends)
+        if path is None or (space.exact_steering and path.cost > self.p["range"]):
             return None
         hit = space.check_motion(path)
         if hit is not None:

@@ -8,10 +8,10 @@ driven up to ``range``) are simulated and the one ending nearest the target is k
 (``goal_*_tolerance`` parameters): a node inside it ends the search, and so does a path to the
 goal (``space.connect``: Reeds-Shepp paths, shot over the turning radius, with the trailer
 simulated along) that arrives within the hitch tolerance and is valid.
-Two trees meet by a Reeds-Shepp bridge whose arrival hitch angle is within the tolerance of the
-other tree's node; the other tree's motions are then driven again from the angle the bridge
-arrives with (the hitch angle is integrated anew), checked again, and the path counts only if it
-still ends in the goal region.
+Two trees meet by such a path (:func:`link`) arriving within the hitch tolerance of the other
+tree's node; the goal tree's motions are then driven again from the angle the bridge arrives
+with (the hitch angle is integrated anew), checked again, and the path counts only if it still
+ends in the goal region. The start tree's new nodes try the goal region too.
 """
 
 from __future__ import annotations
@@ -29,7 +29,7 @@ from pathviz.planners.tree import Tree
 from pathviz.space import PlanningSpace
 from pathviz.steering.base import LocalPath
 
-__all__ = ["CONTROLS", "GOAL_TOLERANCE", "propagate", "to_goal", "arrives", "bridge"]
+__all__ = ["CONTROLS", "GOAL_TOLERANCE", "propagate", "to_goal", "link", "bridge"]
 
 GOAL_TOLERANCE: tuple[Param, ...] = (
     Param("goal_position_tolerance", float, 0.5, 0.0, 100.0,
@@ -81,7 +81,7 @@ def propagate(planner: Any, space: PlanningSpace, tree: Tree, near: int,
 def to_goal(planner: Any, space: PlanningSpace, tree: Tree, node: int,
             goal: NDArray[np.float64]) -> Generator[Event, None, list[LocalPath] | None]:
     """The path from the root through ``node`` into the goal region, if ``node`` is in it or
-    the Reeds-Shepp path from it (within ``range``) arrives in it and is valid."""
+    the path from it (within ``REACH`` ranges, :func:`link`) arrives in it and is valid."""
     if planner.in_goal(space, tree.pose(node), goal):
         return tree.paths_from_root(node)
     if space.distance(tree.pose(node), goal[None, :])[0] > REACH * planner.p["range"]:
@@ -100,19 +100,22 @@ def to_goal(planner: Any, space: PlanningSpace, tree: Tree, node: int,
     return tree.paths_from_root(new)
 
 
-def arrives(planner: Any, path: LocalPath, pose: NDArray[np.float64]) -> bool:
-    """Whether ``path`` arrives within the hitch tolerance of ``pose`` (it reaches its position
-    and heading exactly)."""
-    return abs(float(path.end[3] - pose[3])) <= planner.p["goal_hitch_tolerance"]
+def link(planner: Any, space: PlanningSpace, a: NDArray[np.float64], b: NDArray[np.float64]
+         ) -> LocalPath | None:
+    """A path from ``a`` (start side) to ``b`` (goal side) that arrives within the hitch
+    tolerance of ``b``, if ``b`` is within ``REACH`` ranges of ``a`` (else None)."""
+    if space.distance(a, b[None, :])[0] > REACH * planner.p["range"]:
+        return None
+    return space.connect(a, b, planner.p["goal_hitch_tolerance"])
 
 
 def bridge(planner: Any, space: PlanningSpace, start: Tree, si: int, goal: Tree, gi: int,
            path: LocalPath, goal_pose: NDArray[np.float64]) -> list[LocalPath] | None:
     """The whole path when ``path`` (start node ``si`` to goal node ``gi``) joins the trees.
 
-    ``path`` (checked by the caller) arrives within the hitch tolerance of node ``gi``
-    (:func:`arrives`); the goal tree's motions are integrated again from the hitch angle it
-    arrives with, and must stay valid and end in the goal region."""
+    ``path`` (checked by the caller, from :func:`link`) arrives within the hitch tolerance of
+    node ``gi``; the goal tree's motions are integrated again from the hitch angle it arrives
+    with, and must stay valid and end in the goal region."""
     rest: list[LocalPath] = []
     hitch = float(path.end[3])
     for p in goal.paths_to_root(gi):

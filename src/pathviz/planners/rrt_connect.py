@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from pathviz.events import SampleDrawn, TreeId, TreesConnected
 from pathviz.planners.base import COMMON_PARAMS, RANGE, Extend, Planner, Solve, add_root, tree_for
-from pathviz.planners.propagation import GOAL_TOLERANCE, arrives, bridge
+from pathviz.planners.propagation import GOAL_TOLERANCE, bridge, link, to_goal
 from pathviz.planners.tree import Tree, join
 from pathviz.problem import Problem, Termination
 from pathviz.space import PlanningSpace
@@ -36,6 +36,10 @@ class RRTConnect(Planner):
             yield SampleDrawn(self.iterations, q)
             result, new = yield from self.extend(space, a, q)
             if result is not Extend.TRAPPED:
+                if not space.exact_steering and a.forward:  # the trailer: try the goal region
+                    done = yield from to_goal(self, space, a, new, problem.goal)
+                    if done is not None:
+                        return done
                 joined = yield from self.connect(space, term, b, a, new)
                 if joined is not None:
                     return joined
@@ -48,10 +52,11 @@ class RRTConnect(Planner):
         q = other.pose(target)
         while self.stop_reason(term) is None:
             near, _ = tree.nearest(q)
-            path = self.steer_from(space, tree, near, q)
             exact = space.exact_steering
-            if (path is not None and path.cost <= self.p["range"]
-                    and (exact or arrives(self, path, q if tree.forward else tree.pose(near)))):
+            path = (self.steer_from(space, tree, near, q) if exact else
+                    link(self, space, *((tree.pose(near), q) if tree.forward
+                                        else (q, tree.pose(near)))))
+            if path is not None and (not exact or path.cost <= self.p["range"]):
                 hit = space.check_motion(path)
                 if hit is not None:
                     yield self.rejected(space, tree, near, path, hit, b=target)
