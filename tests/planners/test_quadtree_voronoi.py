@@ -94,3 +94,11 @@ def test_voronoi_retraction_and_search_events(maze):
     settled = [e for e in events if isinstance(e, NodeExpanded)]
     assert pushed[0].id == trees[TreeId.START][0].id and pushed[0].g == 0
     assert settled[-1].id == trees[TreeId.GOAL][0].id
+
+
+@pytest.mark.parametrize("planner", ["quadtree", "voronoi"])
+def test_a_budget_stop_is_not_called_complete(maze, planner):
+    r = collect(plan(maze, planner, {"max_nodes": 100}), keep=True)
+    assert r.finished.status is Status.NO_PATH and "node budget of 100" in r.finished.reason
+    assert "says nothing" in r.finished.reason and "complete" not in r.finished.reason
+    assert sum(isinstance(e, CellAdded) for e in r.events) <= 100

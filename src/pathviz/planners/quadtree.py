@@ -50,12 +50,21 @@ class QuadtreePlanner(GraphPlanner):
     params = (Param("depth", int, 6, 1, MAX_DEPTH,
                     "Levels of splitting: the smallest cells are 2^-depth of the bounds' sides"),
               *GRAPH_PARAMS)
-    not_a_proof = ("the quadtree is complete at its depth only: cells left mixed were counted "
-                   "as blocked")
+
+    @property
+    def not_a_proof(self) -> str:
+        if self.proven:  # the search ran out, or the start's or goal's cell is not free
+            return ("the quadtree is complete at its depth only: cells left mixed were counted "
+                    "as blocked")
+        return super().not_a_proof
 
     def build(self, space: PlanningSpace, problem: Problem, free: Any) -> Build:
         qt = decompose(space.bounds, space.checker.obstacles, float(space.model.rho),
                        self.p["depth"])
+        if len(qt.order) > self.p["max_nodes"]:  # cells count as nodes: the stream is bounded
+            self.stop = (f"the quadtree has {len(qt.order)} cells at depth {qt.depth}, more than "
+                         f"the node budget of {self.p['max_nodes']}")
+            return None
         for k, i in enumerate(qt.order):
             box = qt.split[-1 - i] if i < 0 else qt.boxes[i]
             state = CellState.MIXED if i < 0 else CellState(int(qt.state[i]))
@@ -74,7 +83,7 @@ class QuadtreePlanner(GraphPlanner):
         for where, pose in (("start", problem.start), ("goal", problem.goal)):
             cell = qt.locate(pose[:2])
             if cell < 0 or not is_free[cell]:
-                self.stop = _unfree(qt, where, cell)
+                self.stop, self.proven = _unfree(qt, where, cell), True
                 return None
             ends.append(graph.add_vertex(float(pose[0]), float(pose[1])))
             graph.add_edge(ends[-1], int(vertex[cell]))
