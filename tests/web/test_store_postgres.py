@@ -3,13 +3,17 @@
 from __future__ import annotations
 
 import socket
+import string
 import time
 
 import psycopg
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from pathviz.cli import main
 from pathviz.web.store import ScenarioStore, StoreError
+from pathviz.web.store_postgres import redact
 
 pytestmark = pytest.mark.timeout(60)
 
@@ -125,3 +129,22 @@ def test_while_the_database_is_down_requests_fail_in_bounded_time_then_it_recove
                 assert time.monotonic() < deadline, "the store did not reconnect"
     finally:
         store.close()
+
+
+@pytest.mark.parametrize("url", ["postgresql://ann:pw0rd!@[bad/pathviz",
+                                 "postgresql://ann:pw0rd!@db:notaport/pathviz"])
+def test_a_url_libpq_cannot_read_is_refused_without_its_password(url):
+    with pytest.raises(StoreError) as err:
+        ScenarioStore(url, timeout_s=1)
+    assert "pw0rd!" not in str(err.value) and "postgresql://ann@" in str(err.value)
+
+
+@given(user=st.text("abcxyz_", min_size=1, max_size=8),
+       password=st.text(string.ascii_letters + string.digits + "!$%*@:;", min_size=6, max_size=20),
+       host=st.sampled_from(["db", "127.0.0.1", "db.example.org:5433", ""]),
+       query=st.sampled_from(["", "?sslmode=require", "?host=/var/run/postgresql"]))
+def test_redacting_leaves_out_the_password_and_only_it(user, password, host, query):
+    url = f"postgresql://{user}:{password}@{host}/pathviz{query}"
+    assert redact(url) == f"postgresql://{user}@{host}/pathviz{query}"
+    with_param = f"postgresql://{user}@{host}/pathviz?password={password}&sslmode=require"
+    assert redact(with_param) == f"postgresql://{user}@{host}/pathviz?sslmode=require"

@@ -10,8 +10,8 @@ a server it cannot reach or log in to and a ``scenarios`` table that is not path
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
-from urllib.parse import urlsplit
 
 import psycopg
 from psycopg.conninfo import conninfo_to_dict, make_conninfo
@@ -29,27 +29,23 @@ CREATE TABLE scenarios (
 )
 """
 _COLUMNS = {"id": "text", "body": "text", "created": "timestamp with time zone"}
+_USER_PASSWORD = re.compile(r"^([a-z]+://[^:/?#@]*):[^/?#]*@", re.IGNORECASE)
+_PARAM_PASSWORD = re.compile(r"([?&])password=[^&#]*(&|$)", re.IGNORECASE)
 _HINT = ("check the URL given to --db (or PATHVIZ_DATABASE_URL): that the server runs, "
          "that it lets this user in, and that the database exists")
 
 
 def redact(url: str) -> str:
-    """``url`` without its password, to be shown in messages and logs; otherwise as given.
+    """``url`` without its password (in the user part or as a parameter), for messages and logs.
 
-    >>> redact("postgresql://ann:secret@db:5432/pv?password=x&sslmode=require")
+    >>> redact("postgresql://ann:s:e@cret@db:5432/pv?password=x&sslmode=require")
     'postgresql://ann@db:5432/pv?sslmode=require'
-    >>> redact("postgresql:///pv?host=/var/run/postgresql")
+    >>> redact("postgresql:///pv?host=/var/run/postgresql&password=x")
     'postgresql:///pv?host=/var/run/postgresql'
     """
-    parts = urlsplit(url)
-    pairs = parts.query.split("&") if parts.query else []
-    kept = [p for p in pairs if not p.lower().startswith("password=")]
-    if parts.password is None and len(kept) == len(pairs):
-        return url
-    userinfo, at, hostport = parts.netloc.rpartition("@")
-    netloc = f"{userinfo.partition(':')[0]}{at}{hostport}"
-    query = f"?{'&'.join(kept)}" if kept else ""
-    return f"{parts.scheme}://{netloc}{parts.path}{query}"
+    out = _USER_PASSWORD.sub(r"\1@", url, count=1)
+    out = _PARAM_PASSWORD.sub(lambda m: m[1] if m[2] else "", out)
+    return out.rstrip("?&")
 
 
 def _conninfo(url: str, timeout_s: float) -> str:
@@ -59,6 +55,10 @@ def _conninfo(url: str, timeout_s: float) -> str:
     params.update(options=options.strip(), connect_timeout=max(1, round(timeout_s)),
                   application_name=params.get("application_name") or "pathviz")
     return make_conninfo("", **params)
+
+
+def _line(exc: Exception) -> str:
+    return " ".join(str(exc).split())
 
 
 def _prepare(db: psycopg.Connection) -> str | None:
@@ -82,13 +82,16 @@ class PostgresBackend:
 
     def __init__(self, url: str, timeout_s: float = 10.0, pool_size: int = 4) -> None:
         self.where: Path | str = redact(url)
-        conninfo = ""
         try:
             conninfo = _conninfo(url, timeout_s)
+        except psycopg.Error as exc:
+            why = _line(exc).replace(url, self.where)  # libpq quotes the URL it cannot read
+            raise StoreError(self.where, f"it is not a URL libpq reads ({why})", _HINT) from None
+        try:
             with psycopg.connect(conninfo, autocommit=True) as db:
                 problem = _prepare(db)
         except psycopg.Error as exc:
-            problem = f"PostgreSQL refused it ({' '.join(str(exc).split())})"
+            problem = f"PostgreSQL refused it ({_line(exc).replace(url, self.where)})"
         if problem is not None:
             raise StoreError(self.where, problem, _HINT)
         self.pool = ConnectionPool(conninfo, min_size=1, max_size=pool_size, timeout=timeout_s,
