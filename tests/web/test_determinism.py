@@ -22,8 +22,8 @@ PLANNER_RUNS = [("prm", {}), ("rrt", {"range": 3.0}), ("rrt-connect", {"range": 
 # Planners for the cars only, and deterministic by design: they draw no random numbers.
 CAR_RUNS = [("hybrid-astar", {})]
 # Combinatorial planners for the holonomic robot and the differential drive, deterministic too.
-GRAPH_RUNS = [("trapezoid", {}), ("visibility_graph", {}), ("quadtree", {"depth": 4}),
-              ("voronoi", {"max_nodes": 2000})]
+GRAPH_RUNS = [("trapezoid", {}), ("visibility_graph", {}),
+              ("quadtree", {"depth": 4, "max_nodes": 2000}), ("voronoi", {"max_nodes": 2000})]
 BUDGET = {"max_nodes": 120, "time_limit": 10.0}  # REST allows at most the 10 s request timeout
 
 

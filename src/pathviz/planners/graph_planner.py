@@ -55,12 +55,13 @@ class GraphPlanner(Planner):
     models: ClassVar[tuple[str, ...]] = ("holonomic", "diff_drive")
     params = GRAPH_PARAMS
     proven = False  # the run showed that no path exists for the disc (else it was cut short)
+    proof: ClassVar[str] = PROOF  # what a run without a path has shown when it is proven
 
     @property
     def not_a_proof(self) -> str:
         """What a run without a path has shown (read by :func:`pathviz.run._finished`)."""
         if self.proven:
-            return PROOF
+            return self.proof
         return ("the graph was not built and searched to the end, so this says nothing about "
                 "whether a path exists")
 

@@ -50,13 +50,8 @@ class QuadtreePlanner(GraphPlanner):
     params = (Param("depth", int, 6, 1, MAX_DEPTH,
                     "Levels of splitting: the smallest cells are 2^-depth of the bounds' sides"),
               *GRAPH_PARAMS)
-
-    @property
-    def not_a_proof(self) -> str:
-        if self.proven:  # the search ran out, or the start's or goal's cell is not free
-            return ("the quadtree is complete at its depth only: cells left mixed were counted "
-                    "as blocked")
-        return super().not_a_proof
+    proof = ("the quadtree is complete at its depth only: cells left mixed were counted as "
+             "blocked")
 
     def build(self, space: PlanningSpace, problem: Problem, free: Any) -> Build:
         qt = decompose(space.bounds, space.checker.obstacles, float(space.model.rho),

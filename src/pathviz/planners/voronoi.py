@@ -61,12 +61,8 @@ class VoronoiRoadmap(GraphPlanner):
                     "wider for a boundary that needs more than 4,000 samples; any spacing is "
                     "widened to keep 20,000 at most)", "m"),
               *GRAPH_PARAMS)
-    @property
-    def not_a_proof(self) -> str:
-        if self.proven:  # the search ran out, or the start's or goal's disc is not free
-            return ("the diagram is complete for the robot's circumscribed disc: its parts "
-                    "where the disc fits join every start and goal that the disc can join")
-        return super().not_a_proof
+    proof = ("the diagram is complete for the robot's circumscribed disc: its parts where the "
+             "disc fits join every start and goal that the disc can join")
 
     def build(self, space: PlanningSpace, problem: Problem, free: Any) -> Build:
         r = float(space.model.rho)
