@@ -49,7 +49,7 @@ __all__ = ["Diagram", "diagram", "free_space", "sample_boundary", "auto_spacing"
            "AUTO_SAMPLES"]
 
 AUTO_SAMPLES = 4_000
-MAX_SAMPLES = 20_000  # GEOS's triangulation of points along long sides grows ~quadratically
+MAX_SAMPLES = 10_000  # GEOS triangulates points along long sides in ~quadratic time (3 s here)
 
 
 @dataclass(frozen=True, slots=True)

@@ -59,7 +59,7 @@ class VoronoiRoadmap(GraphPlanner):
     params = (Param("spacing", float, 0.0, 0.0, 100.0,
                     "Largest gap between boundary samples (0: half the circumscribed radius, or "
                     "wider for a boundary that needs more than 4,000 samples; any spacing is "
-                    "widened to keep 20,000 at most)", "m"),
+                    "widened to keep 10,000 at most)", "m"),
               *GRAPH_PARAMS)
     proof = ("the diagram is complete for the robot's circumscribed disc: its parts where the "
              "disc fits join every start and goal that the disc can join")

@@ -53,7 +53,7 @@ QV_TEXTS: dict[str, str] = {
     _param(VoronoiRoadmap, "spacing"):
         "Největší rozestup vzorků na hranici (0: polovina poloměru opsaného kruhu, nebo víc, "
         "když by hranice potřebovala přes 4 000 vzorků; každý rozestup se zvětší tak, aby "
-        "vzorků bylo nejvýš 20 000)",
+        "vzorků bylo nejvýš 10 000)",
 }
 
 QV_PARAM_LABELS: dict[str, str] = {"depth": "Hloubka", "spacing": "Rozestup vzorků"}
