@@ -184,14 +184,23 @@ def test_quadtree_depth_and_cell_states(lesson):
     lesson.click(demo, "demo-run")
     lesson.wait_state(demo, "done", timeout=60_000)
     assert "no path at depth 4" in lesson.page.text_content(f"#{demo} .roadmap-readout")
+    lesson.click(demo, "demo-reset")
+    lesson.click(demo, "demo-predict")
+    lesson.page.wait_for_selector(f"#{demo} .predict[data-state=asking]")
     slider = lesson.page.locator(f"#{demo} input[data-param=depth]")
     slider.fill("5")
-    slider.dispatch_event("change")
+    slider.dispatch_event("change")  # resets the demo: the question ends unanswered
     lesson.wait_state(demo, "idle")
+    assert lesson.page.get_attribute(f"#{demo} .predict", "data-state") == "idle"
+    assert lesson.page.locator(f"#{demo} .demo-predict").is_enabled()
     fast(lesson, demo)
     lesson.click(demo, "demo-run")
     lesson.wait_state(demo, "done", timeout=60_000)
     assert " m, least clearance " in lesson.page.text_content(f"#{demo} .roadmap-readout")
+    run = collect(plan(load_example("maze_holonomic"), "quadtree", {"depth": 5}, seed=1))
+    result = lesson.demo(demo, "d.result")  # counted afresh after the change of depth
+    assert result["settled"] == run.finished.stats.iterations
+    assert result["length"] == pytest.approx(run.finished.stats.path_length, rel=1e-9)
     shot(lesson, demo, "lesson-cell-decomposition-quadtree-depth5")
 
 

@@ -56,6 +56,8 @@ register({
   },
 });
 
+const SHELL_STATE = { idle: "idle", planning: "running", paused: "paused", done: "done" };
+
 export async function mount(root) {
   const d = root.dataset;
   const planners = await api.planners();
@@ -76,13 +78,20 @@ export async function mount(root) {
   shell.panel.append(readout);
 
   const labReset = shell.handlers.reset;
-  const reset = () => {
-    labReset();
+  const forget = () => { // what this demo adds to a reset; a pending question ends unanswered
+    if (demo.session) {
+      demo.session.live = false;
+      const p = demo.predict;
+      if (p.pending) { p.pending = null; p.resolve(null); }
+    }
     track.reset();
     Object.assign(demo, { ask: null, answerCell: null, result: null });
     readout.textContent = "";
   };
+  const reset = () => { forget(); labReset(); };
   shell.bind({ reset });
+  // planner-lab's parameter controls reset the run themselves: forget first (capture phase)
+  shell.panel.addEventListener("change", (e) => { if (e.target.dataset.param) forget(); }, true);
   if (d.searchSwitch) searchSwitch(demo, reset);
 
   const labEvent = sr.onEvent;
@@ -109,17 +118,22 @@ export async function mount(root) {
     b.textContent = `? ${t("predict.start")}`;
     const animate = () => shell.loop((now, dt) => {
       const going = sr.tick(now, dt);
-      if (shell.state !== "predict") shell.setState(sr.mode === "done" ? "done" : sr.mode === "planning" ? "running" : "paused");
+      if (shell.state !== "predict") shell.setState(SHELL_STATE[sr.mode] ?? "idle");
       return going;
     });
     b.addEventListener("click", async () => {
       if (shell.state === "predict" || sr.mode === "done") return;
       sr.pause();
       b.disabled = true;
-      try { await exercise(demo, animate); } finally {
+      const session = demo.session = { live: true };
+      const predict = {
+        ask: (q) => (session.live ? demo.predict.ask(q) : Promise.resolve(null)),
+        reveal: (outcome) => { if (session.live) demo.predict.reveal(outcome); },
+      };
+      try { await exercise(demo, animate, predict); } finally {
         b.disabled = false;
         demo.ask = null;
-        shell.setState(sr.mode === "done" ? "done" : "paused");
+        if (session.live) shell.setState(sr.mode === "done" ? "done" : "paused");
         shell.invalidate();
       }
     });

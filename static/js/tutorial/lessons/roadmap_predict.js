@@ -1,5 +1,6 @@
 // "Predict the next step" for the combinatorial planners of lessons 5 and 6, each answered by
-// the server's next events (nothing is computed in the page to score against):
+// the server's next events (nothing is computed in the page to score against). Each exercise is
+// `(demo, animate, predict)`: `predict` asks and reveals, and asks nothing once the demo is reset.
 //   settle        which frontier vertex does Dijkstra or A* settle next? (click it)
 //   cell-entered  which cell does the search enter next? (click inside it, or within
 //                 data-tolerance metres of it)
@@ -59,13 +60,14 @@ async function after(demo, pred, animate) {
 }
 
 export const EXERCISES = {
-  async settle(demo, animate) {
-    const { track, predict } = demo;
+  async settle(demo, animate, predict) {
+    const { track } = demo;
     // Just after a settle: the frontier and the settled vertex's open neighbours are the candidates.
     const ready = await until(demo, (ev) => isSettle(ev) && track.candidates().size >= 2, animate, true);
     if (!ready) return predict.reveal({ right: false, text: t("roadmap.no_search") });
     demo.ask = { kind: "frontier", settled: ready.id };
     const guess = await predict.ask({ kind: "point", prompt: t("roadmap.settle_prompt", { id: ready.id }), start: track.vertices.get(ready.id) });
+    if (guess === null) return; // the demo was reset
     const picked = track.nearestCandidate(guess);
     const next = await after(demo, isSettle, animate);
     demo.ask = null;
@@ -79,12 +81,13 @@ export const EXERCISES = {
       text: t("roadmap.settled", { id: next.id, g: num(g), f: num(f) }) });
   },
 
-  async "cell-entered"(demo, animate) {
-    const { track, predict } = demo;
+  async "cell-entered"(demo, animate, predict) {
+    const { track } = demo;
     const ready = await until(demo, (ev) => isSettle(ev) && track.entered.size >= 1, animate, true);
     if (!ready) return predict.reveal({ right: false, text: t("roadmap.no_search") });
     demo.ask = { kind: "frontier", settled: ready.id };
     const guess = await predict.ask({ kind: "point", prompt: t("roadmap.cell_prompt"), start: track.vertices.get(ready.id) });
+    if (guess === null) return; // the demo was reset
     const before = track.entered.size;
     const next = await after(demo, (ev) => isSettle(ev) && track.entered.size > before, animate);
     demo.ask = null;
@@ -97,15 +100,16 @@ export const EXERCISES = {
     predict.reveal({ right, answer: track.vertices.get(next.id), text: t("roadmap.entered", { id: cell.id }) });
   },
 
-  async "cell-state"(demo, animate) {
-    const { track, predict, sr } = demo;
+  async "cell-state"(demo, animate, predict) {
+    const { track, sr } = demo;
     const depth = sr.app.state.settings.params.depth;
     const parent = await until(demo, (ev) => ev && ev.type === "cell" && ev.state === "mixed" && (ev.depth ?? 0) < depth, animate);
     if (!parent) return predict.reveal({ right: false, text: t("roadmap.no_cell") });
-    const quarter = quarters(parent.polygon)[predict.total % 4]; // the first comes next (depth first)
+    const quarter = quarters(parent.polygon)[demo.predict.total % 4]; // the first comes next (depth first)
     demo.ask = { kind: "quarter", polygon: quarter };
     const choices = ["free", "full", "mixed"].map((id) => ({ id, label: t(`roadmap.${id}`) }));
     const guess = await predict.ask({ kind: "choice", prompt: t("roadmap.state_prompt"), choices });
+    if (guess === null) return; // the demo was reset
     const inside = (ev) => ev && ev.type === "cell" && (ev.depth ?? 0) === (parent.depth ?? 0) + 1 && sameSquare(ev.polygon, quarter);
     const child = await after(demo, (ev) => inside(ev) || (ev && ev.type === "cell" && (ev.depth ?? 0) <= (parent.depth ?? 0)), animate);
     demo.ask = null;
@@ -114,8 +118,8 @@ export const EXERCISES = {
     predict.reveal({ right: guess === child.state, answer: guess, text: t("roadmap.state_was", { state: t(`roadmap.${child.state}`) }) });
   },
 
-  async retract(demo, animate) {
-    const { track, predict, sr, shell } = demo;
+  async retract(demo, animate, predict) {
+    const { track, sr, shell } = demo;
     const shown = await until(demo, () => track.startNode !== null, animate, true);
     if (!shown) return predict.reveal({ right: false, text: t("roadmap.no_join") });
     // A chunk may have gone past the start's node: show the run as it was just after it (no frame
@@ -125,6 +129,7 @@ export const EXERCISES = {
     if (sr.run.cursor > k) sr.run.seek(k);
     shell.invalidate();
     const guess = await predict.ask({ kind: "point", prompt: t("roadmap.retract_prompt"), start: track.startNode.pose.slice(0, 2) });
+    if (guess === null) return; // the demo was reset
     const join = track.startJoin ?? await after(demo, () => track.startJoin !== null, animate);
     animate();
     if (!join) return predict.reveal({ right: false, text: t("roadmap.no_join") });
