@@ -134,3 +134,14 @@ def test_the_figures_the_lessons_quote_are_the_planners():
     voronoi, visibility = (_run(p, {}, **ends) for p in ("voronoi", "visibility_graph"))
     assert round(voronoi[1]) == 32 and round(visibility[1]) == 24  # "about 32 m", "about 24 m"
     assert round(voronoi[2], 1) == 1.5 and round(visibility[2], 1) == 0.6
+
+
+def test_the_applet_links_each_combinatorial_planner_to_its_lesson():
+    text = (JS / "learn.js").read_text(encoding="utf-8")
+    table = re.search(r"const PLANNER = \{(.*?)\};", text, re.S)
+    assert table is not None
+    links = dict(re.findall(r'"?([a-z_-]+)"?: "([a-z-]+)"', table.group(1)))
+    for planner, slug in (("trapezoid", "cell-decomposition"), ("quadtree", "cell-decomposition"),
+                          ("voronoi", "voronoi-roadmap"), ("visibility_graph", "voronoi-roadmap")):
+        assert planner in PLANNERS and links[planner] == slug
+    assert set(links.values()) <= {les.slug for les in LESSONS}
