@@ -25,6 +25,8 @@ from typing import Any
 import httpx
 import pytest
 
+from pathviz.run import warm_up
+
 __all__ = ["SITE_CONF", "free_ports", "site_conf", "start_pathviz", "wait_pathviz", "stop", "Nginx",
            "deployed"]
 
@@ -136,6 +138,7 @@ def deployed(db: str, folder: Path, env: dict[str, str] | None = None
         if os.environ.get("CI"):
             pytest.fail(msg)
         pytest.skip(msg)
+    warm_up()  # compiled here once, the kernels' cache serves the four processes below
     a, b, proxy = free_ports(3)
     # one planner worker process each (PATHVIZ_WORKERS): the runs take the serving path, and
     # not every core's worker starts at once on a small machine
