@@ -118,3 +118,16 @@ def test_ids_are_url_safe_and_distinct():
     ids = {new_id() for _ in range(2000)}
     assert len(ids) == 2000
     assert all(len(i) == ID_LENGTH and i.replace("-", "").replace("_", "").isalnum() for i in ids)
+
+
+def test_a_taken_id_is_drawn_again_and_the_first_row_kept(open_store, monkeypatch):
+    store = open_store()
+    first = store.save({"n": 1})
+    draws = iter([first, first, "fresh00000"])
+    monkeypatch.setattr("pathviz.web.store.new_id", lambda: next(draws))
+    assert store.save({"n": 2}) == "fresh00000"
+    assert store.load(first) == {"n": 1} and store.load("fresh00000") == {"n": 2}
+    monkeypatch.setattr("pathviz.web.store.new_id", lambda: first)
+    with pytest.raises(RuntimeError, match="free scenario id"):
+        store.save({"n": 3})
+    assert store.count() == 2
