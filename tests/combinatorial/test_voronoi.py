@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import shapely
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from pathviz.combinatorial import voronoi
@@ -64,6 +64,27 @@ def test_every_edge_is_free_for_the_disc(case, radius):
     edges = shapely.linestrings(np.stack([d.points[d.edges[:, 0]], d.points[d.edges[:, 1]]], 1))
     assert shapely.contains(free, shapely.points(d.points)).all()
     assert (shapely.distance(edges, free.boundary) >= radius).all()
+
+
+@settings(max_examples=25, deadline=None)
+@given(convex_scenes(), st.floats(0.5, 11.5), st.floats(0.5, 7.5))
+def test_retraction_is_a_free_motion_up_the_clearance(case, x, y):
+    obstacles, spacing = case
+    radius = 0.2
+    free = free_space(BOUNDS, obstacles)
+    p = np.array([x, y])
+    clear = float(shapely.distance(shapely.Point(p), free.boundary))
+    assume(shapely.contains_xy(free, x, y) and clear > radius)
+    d = diagram(BOUNDS, obstacles, radius, spacing)
+    j = retract(free, d, p, radius)
+    assert j is not None
+    motion = shapely.LineString([p, j.point])
+    assert shapely.distance(motion, free.boundary) > radius  # free for the disc all along
+    a, b = d.points[d.edges[j.edge]]
+    assert shapely.distance(shapely.Point(j.point), shapely.LineString([a, b])) < 1e-9
+    if j.method == "gradient":  # straight away from the nearest obstacle: clearance grows
+        there = float(shapely.distance(shapely.Point(j.point), free.boundary))
+        assert there >= clear - 1e-9
 
 
 def test_bound_shrinks_with_the_spacing():

@@ -62,10 +62,11 @@ def test_dijkstra_and_astar_find_the_same_cost(maze, planner):
 
 def test_voronoi_path_is_valid_and_keeps_away_from_the_obstacles(maze):
     vor = collect(plan(maze, "voronoi"))
-    quad = collect(plan(maze, "quadtree"))
-    assert vor.solved and quad.solved
-    assert path_problems(maze, vor.solution.to_dict(), 0.1) == []
-    assert clearance(maze, vor.solution.poses) > clearance(maze, quad.solution.poses) + 0.5
+    assert vor.solved and path_problems(maze, vor.solution.to_dict(), 0.1) == []
+    for other in ("quadtree", "visibility_graph"):  # the counterpart hugs the obstacles
+        r = collect(plan(maze, other))
+        assert r.solved
+        assert clearance(maze, vor.solution.poses) > clearance(maze, r.solution.poses) + 0.5
 
 
 def test_quadtree_events_come_in_pre_order(maze):
