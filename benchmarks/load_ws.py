@@ -98,7 +98,7 @@ def serve_synthetic(db: str) -> None:
     serve(host="127.0.0.1", port=0, db=db)
 
 
-def wait_ready(base: str, timeout_s: float = 20.0) -> None:
+def wait_ready(base: str, timeout_s: float = 120.0) -> None:
     deadline = time.monotonic() + timeout_s
     while time.monotonic() < deadline:
         try:

@@ -56,16 +56,25 @@ async def _lifespan(app: FastAPI) -> AsyncIterator[None]:
     await run_in_threadpool(warm_up)
     workers = app.state.settings.workers
     if not workers:
+        _ready(app)
         yield
         return
     pool = WorkerPool(workers, app.state.settings.compute_slots)
     await pool.start()
     app.state.compute = WorkerCompute(app.state.gate, pool)
+    _ready(app)
     try:
         yield
     finally:
         app.state.compute = Compute(app.state.gate)
         await pool.close()
+
+
+def _ready(app: FastAPI) -> None:
+    """Say so (``serve()``'s line with the URL), now that the kernels and workers are ready."""
+    announce = getattr(app.state, "announce", None)
+    if announce is not None:
+        announce()
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:
@@ -149,7 +158,7 @@ def _bind(host: str, port: int) -> socket.socket:
 
 def serve(host: str = "127.0.0.1", port: int = 8000, db: str | None = None,
           workers: int | None = None) -> None:
-    """Run the server until interrupted; writes the URL to open on stdout first.
+    """Run the server until interrupted; writes the URL to open on stdout once it is ready.
 
     ``port`` 0 picks a free port; ``db`` is the SQLite file for saved scenarios (default in the
     user's data directory) or a ``postgresql://`` URL of a database several servers share. The
@@ -168,9 +177,13 @@ def serve(host: str = "127.0.0.1", port: int = 8000, db: str | None = None,
     sock = _bind(host, port)
     warm_up()  # compile (or load) the planners' kernels before saying the server is ready
     config = server_config(app, settings)
-    sys.stdout.write(f"pathviz is running at {url_for_host(host, sock.getsockname()[1])}\n")
-    sys.stdout.write(hosts_hint(host, settings))
-    sys.stdout.flush()
+
+    def announce() -> None:  # from the app's start-up, once its worker processes are ready
+        sys.stdout.write(f"pathviz is running at {url_for_host(host, sock.getsockname()[1])}\n")
+        sys.stdout.write(hosts_hint(host, settings))
+        sys.stdout.flush()
+
+    app.state.announce = announce
     try:
         uvicorn.Server(config).run(sockets=[sock])
     finally:
