@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 from numpy.typing import NDArray
 
 from pathviz.collision import Collision, CollisionChecker
 from pathviz.models.base import RobotModel
 from pathviz.steering.base import LocalPath
+from pathviz.steering.fused import UNDECIDED, step_for
 
 __all__ = ["PlanningSpace", "JACKKNIFE"]
 
@@ -41,6 +44,9 @@ class PlanningSpace:
         self.last_motion: NDArray[np.float64] | None = None
         self._block = np.empty((0, model.dim))
         self._next = 0
+        # Dubins and Reeds-Shepp cars on the compiled checker: steer, cut and sample in one call.
+        self._step = (step_for(model, resolution)
+                      if self._beyond is None and checker.compiled else None)
 
     @property
     def checks(self) -> int:
@@ -104,6 +110,31 @@ class PlanningSpace:
             hit = self._first_hit(poses[:end], todo[:beyond], first) if beyond else None
             return hit or Collision(end, JACKKNIFE)
         return self._first_hit(poses, todo, first)
+
+    def extend_motion(self, a: NDArray, b: NDArray, limit: float, keep_start: bool
+                      ) -> tuple[LocalPath, bool, Collision | None] | None:
+        """A tree's step: the local path from ``a`` to ``b`` cut to its first ``limit`` of cost
+        (``keep_start``: a start tree's) or its last (a goal tree's), whether it was not cut,
+        and its first collision; None when steering gives no path.
+
+        The pose the cut path ends in (or, for a goal tree, starts from) is checked, the other
+        end is the tree's node. Same answer as steer, prefix or suffix, then check_motion.
+        """
+        got: Any = UNDECIDED if self._step is None else self._step(a, b, limit, keep_start)
+        if got is UNDECIDED:
+            path = self.model.steer(a, b)
+            if path is None:
+                return None
+            reached = path.cost <= limit
+            if not reached:
+                path = path.prefix(limit) if keep_start else path.suffix(limit)
+            return path, reached, self.check_motion(path, free_end=not keep_start)
+        if got is None:
+            return None
+        path, reached, poses = got
+        self.last_motion = poses
+        first = 1 if keep_start else 0
+        return path, reached, self._first_hit(poses, poses[first : len(poses) - 1 + first], first)
 
     def _first_hit(self, poses: NDArray[np.float64], todo: NDArray[np.float64],
                    first: int) -> Collision | None:

@@ -123,14 +123,13 @@ class Planner(ABC):
         if not space.exact_steering:
             new = yield from propagate(self, space, tree, near, q)
             return (Extend.TRAPPED, -1) if new < 0 else (Extend.ADVANCED, new)
-        path = self.steer_from(space, tree, near, q)
-        if path is None:
-            return Extend.TRAPPED, -1
-        reached = path.cost <= self.p["range"]
-        if not reached:
-            path = path.prefix(self.p["range"]) if tree.forward else path.suffix(self.p["range"])
+        node = tree.pose(near)
         # A goal tree's motion starts at the new pose: that pose is checked, the node is known.
-        hit = space.check_motion(path, free_end=not tree.forward)
+        step = space.extend_motion(*((node, q) if tree.forward else (q, node)), self.p["range"],
+                                   tree.forward)
+        if step is None:
+            return Extend.TRAPPED, -1
+        path, reached, hit = step
         if hit is not None:
             yield self.rejected(space, tree, near, path, hit)
             return Extend.TRAPPED, -1

@@ -1,0 +1,85 @@
+"""One tree-extension step of a Dubins or Reeds-Shepp car, from the compiled :func:`car_motion`.
+
+:class:`CarStep` returns what ``steer`` then ``prefix`` (or ``suffix``) then ``sample`` return,
+built from one compiled call: the :class:`~pathviz.steering.base.LocalPath` (with its segment
+starts already in place) and its sampled poses. Where the kernel cannot decide bit for bit what
+the Python code would (a heading miss at the edge of ``reaches_end``'s tolerance) it answers
+:data:`UNDECIDED` and the caller takes the Python route.
+"""
+
+from __future__ import annotations
+
+import math
+from functools import cache
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from pathviz.steering._dubins_words import WORDS
+from pathviz.steering._fused import DUBINS, NO_PATH, REEDS_SHEPP, UNSURE, car_motion
+from pathviz.steering._rs_words import PATTERNS, SIGNS
+from pathviz.steering.base import Kind, LocalPath, Segment
+
+__all__ = ["CarStep", "UNDECIDED", "step_for"]
+
+UNDECIDED = object()
+"""What :meth:`CarStep.__call__` returns when the Python route must decide."""
+_KINDS = (Kind.LEFT, Kind.RIGHT, Kind.STRAIGHT)
+_MODELS = {"dubins": DUBINS, "reeds_shepp": REEDS_SHEPP}
+_SWAP = {"L": "R", "R": "L", "S": "S"}
+
+Step = tuple[LocalPath, bool, NDArray[np.float64]]
+
+
+@cache
+def _rs_word(code: int, v_pos: bool) -> str:
+    """The Reeds-Shepp word of ``code`` as ``reeds_shepp_path`` spells it."""
+    base, mirrored, flipped = code >> 2, (code >> 1) & 1, code & 1
+    out = []
+    for (letter, _), sign in zip(PATTERNS[base], SIGNS[base], strict=True):
+        if sign == 0:
+            sign = 1 if v_pos else -1
+        if flipped:
+            sign = -sign
+        out.append((_SWAP[letter] if mirrored else letter) + ("+" if sign > 0 else "-"))
+    return "".join(out)
+
+
+class CarStep:
+    """Steer, cut and sample in one compiled call for one car model (``model`` a
+    :data:`~pathviz.steering._fused.DUBINS` or ``REEDS_SHEPP`` code)."""
+
+    def __init__(self, model: int, radius: float, resolution: float, rho: float) -> None:
+        self.model = model
+        self.r = float(radius)
+        self.resolution = float(resolution)
+        self.rho = float(rho)
+
+    def __call__(self, a: NDArray[np.float64], b: NDArray[np.float64], limit: float,
+                 keep_start: bool) -> Step | None | Any:
+        """The path from ``a`` to ``b`` (None where steering gives none), cut to its first
+        ``limit`` of cost (``keep_start``) or its last; whether it was not cut; its samples."""
+        status, code, v_pos, reached, segs, _, start, end, starts, poses = car_motion(
+            self.model, np.ascontiguousarray(a[:3], dtype=np.float64),
+            np.ascontiguousarray(b[:3], dtype=np.float64), self.r, float(limit), keep_start,
+            self.resolution, self.rho)
+        if status == UNSURE:
+            return UNDECIDED
+        if status == NO_PATH:
+            return None
+        word = WORDS[code] if self.model == DUBINS else _rs_word(code, bool(v_pos))
+        parts = tuple(Segment(_KINDS[int(k)], length, int(d), turn)
+                      for k, length, d, turn in segs.tolist())
+        path = LocalPath(start, end, parts, 0.0, self.r, word)
+        object.__setattr__(path, "_cache", starts)
+        return path, bool(reached), poses
+
+
+def step_for(model: Any, resolution: float) -> CarStep | None:
+    """The compiled step of ``model`` when it is a plain Dubins or Reeds-Shepp car, else None."""
+    code = _MODELS.get(getattr(model, "name", ""))
+    radius = getattr(model, "r", None)
+    if code is None or radius is None or not math.isfinite(radius):
+        return None
+    return CarStep(code, radius, resolution, model.rho)
