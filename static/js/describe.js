@@ -8,6 +8,7 @@ const at = (p) => `(${fmt(p[0], 1)}, ${fmt(p[1], 1)})`;
 const tree = (t) => TREE_NAMES[t] ?? `tree ${t}`;
 
 export function obstacleWords(obstacle) {
+  if (obstacle === -2) return "passes the trailer's jack-knife limit"; // the hitch angle, not a body
   return obstacle < 0 ? "leaves the bounds" : `collides with obstacle ${obstacle}`;
 }
 
@@ -78,6 +79,7 @@ const atCs = (p) => `(${decimal(p[0], 1)}; ${decimal(p[1], 1)})`;
 const treeCs = (i) => TREES_CS[i] ?? `stromu ${i}`;
 
 function obstacleCs(obstacle) {
+  if (obstacle === -2) return "překročí mez zalomení přívěsu";
   return obstacle < 0 ? "opouští hranice scény" : `koliduje s překážkou ${obstacle}`;
 }
 

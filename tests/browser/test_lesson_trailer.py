@@ -181,23 +181,23 @@ def test_the_planner_demo_streams_the_search_with_the_hitch_of_each_node(lesson)
     page = lesson.page
     lesson.click(plan, "demo-reset")
     lesson.wait_state(plan, "idle")
-    assert lesson.current_line("alg-trailer-hybrid") == []
-    lines, hitches = [], []
+    assert lesson.current_line("alg-trailer-rrt") == []
+    lines = []
     for _ in range(6):
         before = int(page.get_attribute(f"#{plan}", "data-steps") or 0)
         lesson.click(plan, "demo-step")
         page.wait_for_selector(f"#{plan}:not([data-steps='{before}'])", timeout=30_000)
-        lines.append(lesson.current_line("alg-trailer-hybrid"))
+        lines.append(lesson.current_line("alg-trailer-rrt"))
         last = lesson.demo(plan, "d.sr.run.events.slice(0, d.sr.run.cursor)"
                                  ".filter((e) => e.type === 'node').pop().pose")
-        hitches.append(last[3])
         shown = float(page.get_attribute(f"#{plan}", "data-hitch") or "nan")
         assert shown == pytest.approx(last[3])
         now = float(page.get_attribute(f"#{plan} [role=meter]", "aria-valuenow") or "nan")
         assert now == pytest.approx(math.degrees(last[3]), abs=0.051)
-    # the root, the first node popped, then the nodes its primitives reach
-    assert lines[0] == ["init"] and lines[1] == ["pop"] and ["push"] in lines[2:]
-    assert len(set(hitches[2:])) > 1  # forwards and reverse arcs swing the trailer differently
+    # the root, a sample, then the random arc towards it: kept (a node) or rejected
+    assert lines[0] == ["init"] and lines[1] == ["sample"]
+    assert all(line in (["sample"], ["check"], ["add"]) for line in lines[2:])
+    assert ["add"] in lines[2:] or ["check"] in lines[2:]
     toggle = page.locator(f"#{plan} .trailer-nodes")
     assert toggle.get_attribute("aria-pressed") == "false"
     toggle.click()

@@ -17,7 +17,7 @@ from .pages import module_applet
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(120)]
 
-PLANNER, SEED = "rrt-connect", 1
+PLANNER, SEED = "rrt", 2
 
 # World points -> the canvas's RGB there (device pixels; the camera is the applet's own).
 PIXELS = """(pts) => { const cam = window.pathviz.camera;
@@ -36,7 +36,9 @@ def page(chromium: Any, live_server: str) -> Iterator[Applet]:
     for a in module_applet(chromium, live_server, tour_done):
         a.open_example("trailer_loading_bay")
         a.choose_planner(PLANNER)
-        a.wait(f"p.settings.seed === {SEED}")  # a fresh page's seed
+        a.page.fill("#planner-form input[name=seed]", str(SEED))
+        a.page.press("#planner-form input[name=seed]", "Tab")
+        a.wait(f"p.settings.seed === {SEED}")
         a.set_speed(None)
         a.command("run")
         a.wait("p.mode === 'done' && p.layerComplete", timeout=60_000)
@@ -81,6 +83,17 @@ def _bodies(pose: list[float], robot: dict[str, Any]) -> list[shapely.Polygon]:
     return out
 
 
+def _covers(run: Applet, poses: list[list[float]]) -> shapely.Geometry:
+    """What is drawn over the run: the start and goal robots with their hitch bars, and the
+    path's white halo (8 px wide)."""
+    robot = run.get("scenario.robot")
+    ends = (run.get("scenario.start"), run.get("scenario.goal"))
+    parts = [shapely.MultiPoint([pose[:2]]).union(shapely.union_all(_bodies(pose, robot)))
+             .convex_hull.buffer(0.3) for pose in ends]
+    parts.append(shapely.LineString([q[:2] for q in poses]).buffer(6 / run.get("camera.scale")))
+    return shapely.union_all(parts)
+
+
 def _inside(poly: shapely.Polygon) -> list[float]:
     """A point inside the outline, off its long axis (where the path and arrows are drawn)."""
     c = poly.centroid
@@ -105,14 +118,9 @@ def test_the_path_is_drawn_with_both_bodies(run: Applet) -> None:
         [poses, trailer["max_hitch_angle"]])
     assert picks[0] == 0 and picks[-1] == len(poses) - 1 and len(picks) >= 5
     robot = run.get("scenario.robot")
-    # Away from what is drawn over the bodies: the start and goal robots with their hitch bars,
-    # and the path's white halo (8 px wide).
-    covers = [shapely.MultiPoint([q[:2] for q in (run.get(f"scenario.{w}"),)]).union(
-        shapely.union_all(_bodies(run.get(f"scenario.{w}"), robot))).convex_hull.buffer(0.3)
-        for w in ("start", "goal")]
-    covers.append(shapely.LineString([q[:2] for q in poses]).buffer(6 / run.get("camera.scale")))
+    covers = _covers(run, poses)
     points = [_inside(b) for i in picks for b in _bodies(poses[i], robot)]
-    points = [p for p in points if not any(c.contains(shapely.Point(p)) for c in covers)]
+    points = [p for p in points if not covers.contains(shapely.Point(p))]
     assert len(points) >= 6
     drawn = run.page.evaluate(PIXELS, points)
     RESULTS.mkdir(exist_ok=True)
@@ -139,6 +147,9 @@ def test_the_trailers_overlay_draws_a_trailer_at_every_node(run: Applet) -> None
         hx, hy = p[0] - a * math.cos(th), p[1] - a * math.sin(th)
         mx, my = hx - 1.5 * math.cos(th1), hy - 1.5 * math.sin(th1)
         return [[mx + dx, my + dy] for dx in (-0.06, 0, 0.06) for dy in (-0.06, 0, 0.06)]
+    covers = _covers(run, _solution(run)["poses"])
+    nodes = [p for p in nodes if not any(covers.contains(shapely.Point(q)) for q in bar(p))]
+    assert len(nodes) >= 10
     points = [q for p in nodes for q in bar(p)]
     off = run.page.evaluate(PIXELS, points)
     run.page.keyboard.press("Escape")
