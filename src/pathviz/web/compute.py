@@ -17,7 +17,7 @@ from pathviz.scenario import Scenario
 from pathviz.web.gate import ComputeGate
 from pathviz.web.limits import Slot
 from pathviz.web.runner import Chunk, EventPump, Failed, Item, bounded, run_bounded
-from pathviz.web.workers import WorkerPool, _Worker
+from pathviz.web.workers import Worker, WorkerPool
 
 __all__ = ["Compute", "WorkerCompute", "ProcessPump"]
 
@@ -97,7 +97,7 @@ class ProcessPump:
                      **pumping}
         self.setup = None  # the run's set-up lives in the worker
         self.queue: asyncio.Queue[Item] = asyncio.Queue()  # bounded by the worker's credit
-        self.worker: _Worker | None = None
+        self.worker: Worker | None = None
         self.rid = 0
         self.abandoned = False
 

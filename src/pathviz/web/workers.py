@@ -20,7 +20,7 @@ from typing import Any, Protocol
 from pathviz.web import worker as worker_main
 from pathviz.web.planning import InputError
 
-__all__ = ["WorkerPool", "WorkerLost", "Sink"]
+__all__ = ["WorkerPool", "Worker", "WorkerLost", "Sink"]
 
 log = logging.getLogger(__name__)
 _RESTART_S = 1.0
@@ -44,7 +44,9 @@ class Sink(Protocol):
     def on_ended(self) -> None: ...
 
 
-class _Worker:
+class Worker:
+    """One worker process, its pipe and the runs it has (on the loop: ``runs``, ``ready``)."""
+
     def __init__(self, pool: WorkerPool, index: int) -> None:
         self.pool, self.index = pool, index
         self.runs: dict[int, Sink] = {}
@@ -152,7 +154,7 @@ class WorkerPool:
 
     def __init__(self, size: int, slots: int = 1) -> None:
         self.size, self.slots = size, slots
-        self.workers: list[_Worker] = []
+        self.workers: list[Worker] = []
         self.plans: set[int] = set()  # ids of plans (not calls) in progress
         self.closing = False
         self._ids = itertools.count(1)
@@ -161,7 +163,7 @@ class WorkerPool:
 
     async def start(self, timeout_s: float = 120.0) -> None:
         """Start the workers; return once every one has loaded its kernels."""
-        self.workers = [_Worker(self, i) for i in range(self.size)]
+        self.workers = [Worker(self, i) for i in range(self.size)]
         deadline = self.loop.time() + timeout_s
         while not all(w.ready for w in self.workers) and self.loop.time() < deadline:
             self.ready.clear()
@@ -169,7 +171,7 @@ class WorkerPool:
 
     def restart(self, index: int) -> None:
         if not self.closing:
-            self.workers[index] = _Worker(self, index)
+            self.workers[index] = Worker(self, index)
 
     def post(self, fn: Any, *args: Any) -> bool:
         """Call ``fn(*args)`` on the loop (from a reader thread); False once the loop is closed."""
@@ -179,7 +181,7 @@ class WorkerPool:
         except RuntimeError:
             return False
 
-    def submit(self, sink: Sink, msg: tuple[Any, ...], plan: bool) -> tuple[_Worker, int]:
+    def submit(self, sink: Sink, msg: tuple[Any, ...], plan: bool) -> tuple[Worker, int]:
         """Hand ``msg`` (with its run id filled in) to the least loaded ready worker."""
         live = ([w for w in self.workers if w.ready] or [w for w in self.workers if not w.dead]
                 or self.workers)  # ready, else starting, else (all died at start) fail
