@@ -80,7 +80,7 @@ def test_a_walled_off_goal_ends_with_no_path_and_why(planner):
     assert r.finished.status is Status.NO_PATH and r.solution is None
     why = {"trapezoid": "start and goal lie in cells not connected",
            "visibility_graph": "not joined in the visibility graph"}[planner]
-    assert why in r.finished.reason and "circumscribed disc" in r.finished.reason
+    assert why in r.finished.reason and "circumscribed radius" in r.finished.reason
 
 
 @pytest.mark.parametrize("planner", PLANNERS)
@@ -90,6 +90,33 @@ def test_a_start_whose_disc_is_not_free_is_named(planner):
     r = collect(plan(sc, planner))
     assert r.finished.status is Status.NO_PATH
     assert "the start is within 0.391 m" in r.finished.reason
+
+
+@pytest.mark.parametrize("planner", PLANNERS)
+def test_a_start_whose_disc_is_free_beside_a_grown_corner_is_told_so(planner):
+    # 1.03 radii diagonally off a corner: the disc is free there, the grown corner (+4.5 %) is not
+    off = 1.03 * DISC
+    sc = scene([[[4, 4], [6, 4], [6, 6], [4, 6]]], [6 + off / 2**0.5, 6 + off / 2**0.5, 0],
+               [1, 1, 0])
+    r = collect(plan(sc, planner, {"flood_fill": False}))
+    assert r.finished.status is Status.NO_PATH
+    assert f"the start is {off:.3g} m from the nearest obstacle or edge, farther" \
+        in r.finished.reason
+    assert "the disc around it is not free" not in r.finished.reason
+
+
+@pytest.mark.parametrize("planner", PLANNERS)
+def test_a_gap_the_disc_fits_but_the_grown_corners_close_is_not_called_impassable(planner):
+    gap = 2.05 * DISC  # wider than the disc, narrower than the grown corners leave
+    sc = scene([[[5, 0], [5.3, 0], [5.3, 4], [5, 4]], [[5, 4 + gap], [5.3, 4 + gap],
+                                                         [5.3, 10], [5, 10]]], [2, 5, 0], [8, 5, 0])
+    room = shapely.box(DISC, DISC, 10 - DISC, 10 - DISC).difference(shapely.union_all(
+        [shapely.Polygon(o).buffer(DISC, quad_segs=64) for o in sc.obstacles]))
+    assert not isinstance(room, shapely.MultiPolygon)  # the disc itself can pass
+    r = collect(plan(sc, planner, {"flood_fill": False}))
+    assert r.finished.status is Status.NO_PATH
+    assert "no path exists for a disc 4.5 % wider than the robot's circumscribed one; that " \
+           "disc itself may still pass a gap up to 4.5 % wider than it" in r.finished.reason
 
 
 def test_cars_and_unknown_searches_are_refused_at_the_field():

@@ -24,6 +24,7 @@ from collections.abc import Generator
 from typing import Any, ClassVar
 
 import numpy as np
+import shapely
 from numpy.typing import NDArray
 
 from pathviz.combinatorial.free_space import MAX_BOUNDARY, TooLarge, boundary_size, free_space
@@ -43,10 +44,11 @@ SEARCH = Param("search", str, "astar", None, None,
 GRAPH_PARAMS = (SEARCH, *(Param("shortcut", bool, False, None, None, p.description)
                           if p.name == "shortcut" else p for p in COMMON_PARAMS))
 Build = Generator[Event, None, tuple[Graph, int, int] | None]
-PROOF = ("the graph is complete for the robot's circumscribed disc among the obstacles grown by "
-         "its radius (a polygon just outside the round offset, its corners up to 4.5 % "
-         "farther): no path exists for that disc, though a robot that is smaller than its disc "
-         "in some direction may still pass")
+PROOF = ("the graph is complete among the obstacles grown by the robot's circumscribed radius "
+         "(polygons just outside the round offset, their corners up to 4.5 % farther): no path "
+         "exists for a disc 4.5 % wider than the robot's circumscribed one; that disc itself may "
+         "still pass a gap up to 4.5 % wider than it, and a robot that is smaller than its disc "
+         "in some direction may pass narrower ones")
 
 
 class GraphPlanner(Planner):
@@ -104,6 +106,22 @@ class GraphPlanner(Planner):
         self.proven = True
         return (f"the {where} is within {self.radius:.3g} m (the robot's circumscribed radius) "
                 f"of an obstacle or the bounds: the disc around it is not free")
+
+    def outside_grown(self, space: PlanningSpace, where: str, pose: NDArray[np.float64]) -> str:
+        """Why the start or goal is not in the grown obstacles' free space, saying how far it
+        truly is: beside a grown corner the disc itself may be free."""
+        x, y = float(pose[0]), float(pose[1])
+        x0, y0, x1, y1 = (float(v) for v in space.bounds)
+        walls = min(x - x0, x1 - x, y - y0, y1 - y)
+        obs = [shapely.Polygon(np.asarray(o, dtype=np.float64)) for o in space.checker.obstacles]
+        d = min(walls, float(shapely.distance(shapely.union_all(obs), shapely.Point(x, y)))
+                if obs else walls)
+        if d <= self.radius:
+            return self.disc_outside(where)
+        self.proven = True
+        return (f"the {where} is {d:.3g} m from the nearest obstacle or edge, farther than the "
+                f"robot's circumscribed radius ({self.radius:.3g} m), but inside the obstacles "
+                f"grown by it, whose polygons reach up to 4.5 % farther at their corners")
 
     def pose(self, problem: Problem, xy: tuple[float, float]) -> NDArray[np.float64]:
         p = problem.start.copy()

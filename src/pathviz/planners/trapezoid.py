@@ -54,7 +54,7 @@ class Trapezoid(GraphPlanner):
             x, y = float(pose[0]), float(pose[1])
             cell = d.locate(x, y)
             if cell is None:
-                self.stop = self.disc_outside(where)
+                self.stop = self.outside_grown(space, where, pose)
                 return None
             v = graph.add_vertex(x, y)
             if graph.distance(v, cell) > 0:

@@ -49,7 +49,7 @@ class VisibilityGraph(GraphPlanner):
         s, g = problem.start, problem.goal
         for where, pose in (("start", s), ("goal", g)):
             if not holds(free, float(pose[0]), float(pose[1])):
-                self.stop = self.disc_outside(where)
+                self.stop = self.outside_grown(space, where, pose)
                 return None
         vis = visibility_graph(free, (float(s[0]), float(s[1])), (float(g[0]), float(g[1])),
                                stop=lambda: self.stop_reason(self.term) is not None)
