@@ -186,6 +186,7 @@ const STRINGS = {
     "hitch.title": "Úhel závěsu", "hitch.label": "Úhel závěsu",
     "hitch.text": "úhel závěsu {deg}°, mez zalomení ±{lim}°", "hitch.short": "β {deg}° z ±{lim}°",
     "hitch.near_limit": "blízko meze zalomení", "hitch.at_limit": "na mezi zalomení",
+    "trailer.goal_error": "konec {d} m, {h}° natočení a {b}° závěsu od cíle",
     // collision structures panel (structures.js)
     "structures": "Struktury pro detekci kolizí", "structures.partition": "Rozdělení prostoru (U)",
     "structures.none": "žádné", "structures.grid": "pravidelná mřížka", "structures.hgrid": "hierarchická mřížka",

@@ -6,7 +6,8 @@
 import { toScreen, toWorld, worldToScreen } from "./camera.js";
 import { placePoints, trailerPlacement } from "./geometry.js";
 import { limitState } from "./hitch_gauge.js";
-import { COLORS, STYLE } from "./palette.js";
+import { COLORS, font, STYLE } from "./palette.js";
+import { lang, t } from "./strings.js";
 
 /** At most this many node trailers are drawn (the latest nodes), to keep a frame cheap. */
 export const MAX_NODE_TRAILERS = 4000;
@@ -124,10 +125,44 @@ export function paintTrailerPath(ctx, cam, poses, robot) {
   return picks;
 }
 
+const DEG = 180 / Math.PI;
+const decimal = (v, digits) => (lang() === "cs" ? v.toFixed(digits).replace(".", ",") : v.toFixed(digits));
+
+/** The words of a solution's distance from the goal (the trailer's goal is a region). */
+export function goalErrorText(err) {
+  return t("trailer.goal_error", "ends {d} m, {h}° of heading and {b}° of hitch from the goal", {
+    d: decimal(err.position, 2), h: decimal(err.heading * DEG, 1), b: decimal(err.hitch * DEG, 1),
+  });
+}
+
+/** Where the path ends (a ring) and how far that is from the goal, beside it. */
+function paintGoalError(ctx, cam, sol) {
+  const k = STYLE.scale;
+  const [sx, sy] = worldToScreen(cam, sol.end[0], sol.end[1]);
+  ctx.beginPath();
+  ctx.arc(sx, sy, 5 * k, 0, 2 * Math.PI);
+  ctx.lineWidth = 2 * k;
+  ctx.strokeStyle = "#000";
+  ctx.stroke();
+  ctx.font = font(12);
+  ctx.textAlign = "left";
+  ctx.textBaseline = "middle";
+  const text = goalErrorText(sol.goal_error);
+  const w = ctx.measureText(text).width;
+  const x = Math.min(sx + 12 * k, cam.width - w - 8 * k);
+  ctx.fillStyle = "rgba(255, 255, 255, 0.9)";
+  ctx.fillRect(x - 4 * k, sy - 9 * k, w + 8 * k, 18 * k);
+  ctx.fillStyle = "#000";
+  ctx.fillText(text, x, sy);
+}
+
 /** Everything trailer-specific of a run (nothing for other robots). */
 export function paintTrailerRun(ctx, cam, state) {
   const robot = state.scenario.robot;
   if (!isTrailer(robot) || !state.run) return;
   if (state.overlays.trailers) paintNodeTrailers(ctx, cam, state.run, robot);
-  if (state.run.solution) paintTrailerPath(ctx, cam, state.run.solution.poses, robot);
+  const sol = state.run.solution;
+  if (!sol) return;
+  paintTrailerPath(ctx, cam, sol.poses, robot);
+  if (sol.end && sol.goal_error) paintGoalError(ctx, cam, sol);
 }

@@ -131,6 +131,12 @@ def test_the_path_is_drawn_with_both_bodies(run: Applet) -> None:
     bare = run.page.evaluate(PIXELS, points)
     run.command("undo")  # the run comes back
     run.wait("p.solved && p.layerComplete")
+    err = sol["goal_error"]  # the goal is a region: where the path ends is said beside it
+    assert math.dist(sol["end"][:2], run.get("scenario.goal")[:2]) == pytest.approx(err["position"])
+    said = run.page.evaluate("""async (err) => (await import('/static/js/trailer_draw.js'))
+        .goalErrorText(err)""", err)
+    assert said == (f"ends {err['position']:.2f} m, {math.degrees(err['heading']):.1f}° of heading "
+                    f"and {math.degrees(err['hitch']):.1f}° of hitch from the goal")
     changed = [a != b for a, b in zip(drawn, bare, strict=True)]
     # Each body is filled: a point inside it is drawn otherwise than the bare scene there.
     assert all(changed), [x for x in zip(points, drawn, bare, strict=True) if x[1] == x[2]]
