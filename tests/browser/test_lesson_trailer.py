@@ -7,16 +7,18 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterator
+from pathlib import Path
 from typing import Any
 
 import pytest
 
-from .conftest import RESULTS, VIEWPORT
+from .conftest import VIEWPORT
 from .test_lessons_core import Lesson, reference_drive, url_of
 
 pytestmark = pytest.mark.timeout(90)
 
 DEMO = "demo-trailer-drive"
+SHOTS = Path(__file__).resolve().parents[2] / "docs" / "screenshots"
 START = [10.0, 14.0, 0.0, 0.15]
 DT = 0.05
 STEP = 10  # time steps of one press of Step (0.5 s)
@@ -172,8 +174,8 @@ def test_reversing_on_jack_knifes_at_the_limit(demo):
     assert gauge(demo)["data-state"] == "limit"
     assert "at the jack-knife limit" in (gauge(demo)["aria-valuetext"] or "")
     assert demo.page.is_disabled(f"#{DEMO} .demo-step")
-    RESULTS.mkdir(exist_ok=True)
-    demo.page.locator(f"#{DEMO}").screenshot(path=str(RESULTS / "lesson-trailer-jackknife.png"))
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    demo.page.locator(f"#{DEMO}").screenshot(path=str(SHOTS / "lesson-trailer-en.png"))
 
 
 def test_the_planner_demo_streams_the_search_with_the_hitch_of_each_node(lesson):

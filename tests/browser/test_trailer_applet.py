@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterator
+from pathlib import Path
 from typing import Any
 
 import pytest
@@ -18,6 +19,7 @@ from .pages import module_applet
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(120)]
 
 PLANNER, SEED = "rrt", 2
+SHOTS = Path(__file__).resolve().parents[2] / "docs" / "screenshots"
 
 # World points -> the canvas's RGB there (device pixels; the camera is the applet's own).
 PIXELS = """(pts) => { const cam = window.pathviz.camera;
@@ -123,8 +125,8 @@ def test_the_path_is_drawn_with_both_bodies(run: Applet) -> None:
     points = [p for p in points if not covers.contains(shapely.Point(p))]
     assert len(points) >= 6
     drawn = run.page.evaluate(PIXELS, points)
-    RESULTS.mkdir(exist_ok=True)
-    run.page.screenshot(path=str(RESULTS / "trailer-applet-path.png"))
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    run.page.screenshot(path=str(SHOTS / "run-trailer.png"))
     run.command("clearRun")
     run.wait("p.received === 0")
     _drawn(run)
@@ -164,6 +166,7 @@ def test_the_trailers_overlay_draws_a_trailer_at_every_node(run: Applet) -> None
     run.page.wait_for_selector("[data-overlay=trailers][aria-pressed=true]")
     _drawn(run)
     on = run.page.evaluate(PIXELS, points)
+    RESULTS.mkdir(exist_ok=True)
     run.page.screenshot(path=str(RESULTS / "trailer-applet-nodes.png"))
     hit = [any(off[k] != on[k] for k in range(9 * i, 9 * i + 9)) for i in range(len(nodes))]
     assert sum(hit) >= 0.9 * len(nodes), (sum(hit), len(nodes))
