@@ -68,6 +68,7 @@ def scenes(names: list[str] | None) -> list[Scenario]:
     out = [load_example(n) for n in example_names()]
     out = [s for s in out if s.robot.model in MODELS and s.solvable]
     out += [load_scenario(p) for p in sorted((HERE / "scenes").glob("*.json"))]
+    out = [s for s in out if s.robot.model != "trailer"]  # exact steering only: bench_trailer.py
     return [s for s in out if names is None or s.name in names]
 
 

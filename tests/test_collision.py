@@ -349,8 +349,10 @@ def test_unusual_robots_keep_the_shapely_path():
     assert CollisionChecker((0, 0, 10, 10), [], m.place, m.rho, compiled=True).compiled
 
 
-# The bundled examples whose robot this build plans for (not the trailer yet).
-BUNDLED = [n for n in example_names() if load_example(n).robot.model in MODELS]
+# The bundled examples of one-body robots (the trailer's two bodies and their compiled check:
+# tests/models/test_trailer.py).
+BUNDLED = [n for n in example_names()
+           if load_example(n).robot.model in MODELS and load_example(n).robot.model != "trailer"]
 
 
 def test_bundled_examples_are_there():

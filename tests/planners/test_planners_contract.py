@@ -22,9 +22,11 @@ from pathviz.scenario import load_example
 SCENARIOS = ["open_holonomic", "maze_holonomic", "maze_diff_drive", "open_dubins",
              "open_reeds_shepp", "parallel_parking_reeds_shepp", "narrow_passage_reeds_shepp",
              "maze_reeds_shepp", "dead_end_uturn_reeds_shepp"]
-# Planners for every robot model; one for some models only (Hybrid A*, for the cars) solves
-# the examples of those models here and has the rest of its contract in its own test file.
-PLANNER_NAMES = sorted(n for n, c in PLANNERS.items() if getattr(c, "models", None) is None)
+# Planners for every robot model (or every one they can steer exactly, all but the trailer); one
+# for some models only (Hybrid A*, for the cars) solves the examples of those models here and has
+# the rest of its contract in its own test file.
+PLANNER_NAMES = sorted(n for n, c in PLANNERS.items()
+                       if getattr(c, "models", None) is None or getattr(c, "exact_only", False))
 
 
 def plans_for(planner: str, name: str) -> bool:
