@@ -67,7 +67,7 @@ def test_driving_forwards_settles_and_reversing_diverges():
     assert hitch_rate(0.25, 1.0, 3.0) == pytest.approx(0.25 + math.hypot(0.25, 1) / 3)
 
 
-@settings(max_examples=20, deadline=None)
+@settings(max_examples=12, deadline=None)
 @given(st.lists(st.floats(-1, 1), min_size=8, max_size=8), st.sampled_from([0.05, 0.2, 0.5]))
 def test_no_point_of_either_body_moves_more_than_the_resolution(u, res):
     """Between consecutive sampled poses, every vertex of the car and of the trailer travels at

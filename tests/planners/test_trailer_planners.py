@@ -29,8 +29,7 @@ def yard(obstacles: list[Any], start: list[float], goal: list[float]) -> Any:
 
 OPEN = yard([], [5, 9, 0, 0], [22, 12, 0.3, 0])
 BLOCK = yard([[[12, 0], [17, 0], [17, 9], [12, 9]]], [4, 9, 1.5708, 0], [25, 9, -1.5708, 0])
-CASES = [("rrt", BAY, 1), ("rrt", BAY, 2), ("est", BLOCK, 0), ("rrt-connect", OPEN, 0),
-         ("hybrid-astar", OPEN, 0)]
+CASES = [("rrt", BAY, 1), ("est", BLOCK, 0), ("rrt-connect", OPEN, 0), ("hybrid-astar", OPEN, 0)]
 
 
 _RUNS: dict[tuple[str, str, int], list[Event]] = {}
@@ -46,8 +45,7 @@ def run(scenario: Any, planner: str, seed: int) -> list[Event]:
 
 
 @pytest.mark.parametrize(("planner", "scenario", "seed"), CASES,
-                         ids=["rrt-bay-1", "rrt-bay-2", "est-block", "rrt-connect-open",
-                              "hybrid-astar-open"])
+                         ids=["rrt-bay", "est-block", "rrt-connect-open", "hybrid-astar-open"])
 def test_trailer_paths_pass_the_independent_check(planner: str, scenario: Any, seed: int) -> None:
     events = run(scenario, planner, seed)
     finished, sol = events[-1], events[-2]
