@@ -126,12 +126,25 @@ export async function mount(root) {
     return demo.poses.length - 1 >= maxSteps ? "time" : null;
   }
 
+  /** The part of a step that brings the hitch angle to the limit (bisection): [time, pose]. */
+  function toLimit(from, c, h) {
+    let lo = 0, hi = h;
+    for (let i = 0; i < 30; i++) {
+      const mid = (lo + hi) / 2;
+      if (Math.abs(trailerStep(from, c, params, mid)[3]) >= max) hi = mid; else lo = mid;
+    }
+    return [hi, trailerStep(from, c, params, hi)];
+  }
+
   /** Drive `n` steps with the controls held (fewer if the demo ends). */
   function advance(n) {
     for (let k = 0; k < n && !demo.ended; k++) {
       const c = controls();
-      demo.log.push(c);
-      demo.poses.push(trailerStep(pose(), c, params, dt));
+      let h = dt;
+      let next = trailerStep(pose(), c, params, h);
+      if (Math.abs(next[3]) >= max) [h, next] = toLimit(pose(), c, h);
+      demo.log.push({ ...c, dt: h });
+      demo.poses.push(next);
       demo.ended = ended(pose());
     }
     root.dataset.steps = String(demo.poses.length - 1);
