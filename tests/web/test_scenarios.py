@@ -125,3 +125,25 @@ def test_concurrent_saves_are_all_kept(app_on, open_scene):
     with TestClient(app_on("busy")) as c:
         for sid, seed in saved:
             assert c.get(f"/api/scenarios/{sid}").json()["seed"] == seed
+
+
+@pytest.mark.parametrize("lang", ["en", "cs"])
+def test_a_database_that_stops_answering_gives_503_with_retry_after(app_on, open_scene, lang):
+    """A save or load the database cannot serve (locked, connection lost, timed out) is a 503
+    the client may retry, in the asked language, never a 500."""
+    app = app_on()
+    backend = app.state.store.backend
+    with TestClient(app) as c:
+        sid = c.post("/api/scenarios", json=body_for(open_scene)).json()["id"]
+
+        def down(*args):
+            raise backend.transient[0]("the server closed the connection")
+
+        backend.fetch = backend.insert = down
+        for r in (c.get(f"/api/scenarios/{sid}", params={"lang": lang}),
+                  c.post("/api/scenarios", params={"lang": lang}, json=body_for(open_scene))):
+            assert r.status_code == 503, r.text
+            assert r.headers["Retry-After"] == "5"
+            (item,) = r.json()["detail"]
+            assert item["type"] == "store.unavailable"
+            assert ("neodpovídá" if lang == "cs" else "not answering") in item["msg"]

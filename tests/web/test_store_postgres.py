@@ -12,7 +12,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from pathviz.cli import main
-from pathviz.web.store import ScenarioStore, StoreError
+from pathviz.web.store import ScenarioStore, StoreError, StoreUnavailable
 from pathviz.web.store_postgres import redact
 
 pytestmark = pytest.mark.timeout(60)
@@ -58,8 +58,9 @@ def test_a_statement_waits_no_longer_than_the_timeout(postgres):
         with psycopg.connect(url) as other:  # holds the table locked in an open transaction
             other.execute("LOCK TABLE scenarios IN ACCESS EXCLUSIVE MODE")
             started = time.monotonic()
-            with pytest.raises(psycopg.errors.QueryCanceled):
+            with pytest.raises(StoreUnavailable) as err:
                 store.save({"a": 1})
+            assert isinstance(err.value.__cause__, psycopg.errors.QueryCanceled)
             assert 0.9 < time.monotonic() - started < 4
         assert store.load(store.save({"a": 2})) == {"a": 2}  # the lock gone, it saves again
     finally:
@@ -115,7 +116,7 @@ def test_while_the_database_is_down_requests_fail_in_bounded_time_then_it_recove
         try:
             for _ in range(2):
                 started = time.monotonic()
-                with pytest.raises(psycopg.OperationalError):  # psycopg_pool's PoolTimeout too
+                with pytest.raises(StoreUnavailable):  # psycopg's or psycopg_pool's error inside
                     store.load(sid)
                 assert time.monotonic() - started < 4
         finally:
@@ -125,7 +126,7 @@ def test_while_the_database_is_down_requests_fail_in_bounded_time_then_it_recove
             try:
                 assert store.load(sid) == {"kept": True}
                 break
-            except psycopg.OperationalError:
+            except StoreUnavailable:
                 assert time.monotonic() < deadline, "the store did not reconnect"
     finally:
         store.close()

@@ -22,6 +22,7 @@ from pathviz.web.limits import TooManyRuns
 from pathviz.web.planning import InputError, error_items
 from pathviz.web.runner import Overdue
 from pathviz.web.schemas import ErrorResponse, NotFound
+from pathviz.web.store import StoreUnavailable
 
 __all__ = ["install_error_handlers", "BodyLimit", "pydantic_items", "ERROR_RESPONSES",
            "BUSY_RESPONSES", "NOT_FOUND", "INTERNAL", "ServeError"]
@@ -98,6 +99,12 @@ async def _on_overdue(request: Request, exc: Overdue) -> JSONResponse:
     return _detail(request, 503, [{"loc": [], "msg": str(exc)}], {"Retry-After": "1"})
 
 
+async def _on_store(request: Request, exc: StoreUnavailable) -> JSONResponse:
+    log.warning("%s %s: saved-scene database not answering: %s", request.method,
+                request.url.path, exc.__cause__)
+    return _detail(request, 503, [{"loc": [], "msg": str(exc)}], {"Retry-After": "5"})
+
+
 async def _on_http(request: Request, exc: HTTPException) -> Response:
     """FastAPI's own 400 (a body it could not parse) in the documented shape, on every route."""
     if exc.status_code in (400, 413) and isinstance(exc.detail, str):
@@ -120,6 +127,7 @@ def install_error_handlers(app: FastAPI) -> None:
     app.add_exception_handler(ScenarioError, _on_scenario)  # type: ignore[arg-type]
     app.add_exception_handler(TooManyRuns, _on_busy)  # type: ignore[arg-type]
     app.add_exception_handler(Overdue, _on_overdue)  # type: ignore[arg-type]
+    app.add_exception_handler(StoreUnavailable, _on_store)  # type: ignore[arg-type]
     app.add_exception_handler(HTTPException, _on_http)  # type: ignore[arg-type]
     app.add_exception_handler(Exception, _on_bug)
 

@@ -15,8 +15,8 @@ import string
 from pathlib import Path
 from typing import Any, Protocol
 
-__all__ = ["ScenarioStore", "Backend", "StoreError", "new_id", "is_postgres_url", "ID_LENGTH",
-           "ID_PATTERN", "APPLICATION_ID"]
+__all__ = ["ScenarioStore", "Backend", "StoreError", "StoreUnavailable", "new_id",
+           "is_postgres_url", "ID_LENGTH", "ID_PATTERN", "APPLICATION_ID"]
 
 ID_LENGTH = 10
 ID_ALPHABET = string.ascii_letters + string.digits + "-_"
@@ -33,10 +33,19 @@ class StoreError(Exception):
         self.where, self.problem = where, problem
 
 
+class StoreUnavailable(Exception):
+    """The database did not answer in time, or the connection to it failed, while serving a
+    request: the client gets a 503 and may retry (the server itself stays up)."""
+
+    def __init__(self) -> None:
+        super().__init__("the database of saved scenes is not answering; try again in a moment")
+
+
 class Backend(Protocol):
     """Where saved bodies live: rows of (id, JSON text), written once, read by id."""
 
     where: Path | str  # the database as messages name it (a URL without its password)
+    transient: tuple[type[Exception], ...]  # errors of a database that may answer again
 
     def insert(self, sid: str, text: str) -> bool:
         """Store ``text`` under ``sid``; False (and nothing stored) if ``sid`` is taken."""
@@ -88,17 +97,24 @@ class ScenarioStore:
         self.path = self.backend.where
 
     def save(self, body: dict[str, Any]) -> str:
-        """Store ``body`` and return its new id."""
+        """Store ``body`` and return its new id (:class:`StoreUnavailable` if the database is
+        not answering)."""
         text = json.dumps(body, separators=(",", ":"), allow_nan=False)
-        for _ in range(8):
-            sid = new_id()
-            if self.backend.insert(sid, text):
-                return sid
+        try:
+            for _ in range(8):
+                sid = new_id()
+                if self.backend.insert(sid, text):
+                    return sid
+        except self.backend.transient as exc:
+            raise StoreUnavailable() from exc
         raise RuntimeError("could not find a free scenario id")  # 8 draws of 60 bits all taken
 
     def load(self, sid: str) -> dict[str, Any] | None:
-        """The body saved under ``sid``, or None."""
-        text = self.backend.fetch(sid)
+        """The body saved under ``sid``, or None (:class:`StoreUnavailable` as for save)."""
+        try:
+            text = self.backend.fetch(sid)
+        except self.backend.transient as exc:
+            raise StoreUnavailable() from exc
         return None if text is None else json.loads(text)
 
     def count(self) -> int:

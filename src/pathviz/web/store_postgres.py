@@ -15,7 +15,7 @@ from pathlib import Path
 
 import psycopg
 from psycopg.conninfo import conninfo_to_dict, make_conninfo
-from psycopg_pool import ConnectionPool
+from psycopg_pool import ConnectionPool, PoolTimeout
 
 from pathviz.web.store import APPLICATION_ID, StoreError
 
@@ -79,6 +79,9 @@ def _prepare(db: psycopg.Connection) -> str | None:
 
 class PostgresBackend:
     """Rows of saved scenarios in a PostgreSQL table shared by every process given the URL."""
+
+    # a lost or refused connection, a statement timeout, no pooled connection in time
+    transient: tuple[type[Exception], ...] = (psycopg.OperationalError, PoolTimeout)
 
     def __init__(self, url: str, timeout_s: float = 10.0, pool_size: int = 4) -> None:
         self.where: Path | str = redact(url)

@@ -76,6 +76,8 @@ def _problem_with_tables(db: sqlite3.Connection) -> str | None:
 class SQLiteBackend:
     """Rows of saved scenarios in one SQLite file (made, with its folder, if missing)."""
 
+    transient: tuple[type[Exception], ...] = (sqlite3.OperationalError,)  # locked, disk I/O
+
     def __init__(self, path: Path, timeout_s: float = 10.0) -> None:
         self.where: Path | str = path
         self.path, self.timeout_s = path, timeout_s

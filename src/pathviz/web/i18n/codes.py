@@ -127,6 +127,7 @@ ERRORS: dict[str, str] = {
     "guard.origin": "origin {origin} may not open WebSockets here: add it to "
                     "PATHVIZ_ALLOWED_ORIGINS",
     "internal": "internal error (the server logged it); try again or report the request",
+    "store.unavailable": "the database of saved scenes is not answering; try again in a moment",
     # PRM re-query (web/roadmaps.py, web/session.py)
     "roadmap.none": "no roadmap to query ({reason}): run PRM first",
     "roadmap.first": "no PRM run on this connection yet",

@@ -110,6 +110,7 @@ ERRORS: dict[str, str] = {
                     "PATHVIZ_ALLOWED_ORIGINS",
     "internal": "vnitřní chyba serveru (je zapsaná v jeho protokolu); zkuste to znovu, nebo "
                 "požadavek nahlaste",
+    "store.unavailable": "databáze uložených scén neodpovídá; zkuste to za chvíli znovu",
     "roadmap.none": "žádná cestovní mapa k dotazu ({reason}): nejdřív spusťte PRM",
     "roadmap.first": "na tomto spojení zatím PRM neběželo",
     "roadmap.replaced": "nahradil ji nový plán na tomto spojení",
