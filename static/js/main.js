@@ -16,7 +16,7 @@ import { MenuButton } from "./menu.js";
 import { animating } from "./paint_run.js";
 import { STYLE } from "./palette.js";
 import { Panels } from "./panels.js";
-import { PlannerForm, paramsFor, withCaps } from "./planner_form.js";
+import { PlannerForm, chosen, paramsFor, withCaps } from "./planner_form.js";
 import { SPEEDS } from "./playback.js";
 import { modelInfo, RobotForm } from "./robot_form.js";
 import { RunCheck } from "./runcheck.js";
@@ -99,7 +99,8 @@ async function boot() {
   const plannerForm = new PlannerForm(document.getElementById("planner-form"), planners, {
     planner: (name) => {
       const p = planners.find((x) => x.name === name);
-      app.setSettings({ planner: name, params: paramsFor(p, app.state.settings.params) });
+      const was = planners.find((x) => x.name === app.state.settings.planner);
+      app.setSettings({ planner: name, params: paramsFor(p, chosen(was, app.state.settings.params)) });
       plannerForm.render(app.state.settings);
     },
     param: (name, value) => app.setSettings({ params: { ...app.state.settings.params, [name]: value } }),

@@ -48,6 +48,17 @@ export function paramsFor(planner, params = {}) {
   return out;
 }
 
+/**
+ * The values in `params` that differ from `planner`'s defaults: what the user chose. Switching
+ * planners carries these over, not the old planner's defaults (RRT shortcuts its path by default,
+ * the Voronoi roadmap does not: its path keeps its clearance unless the user asked otherwise).
+ */
+export function chosen(planner, params = {}) {
+  const out = {};
+  for (const p of planner?.params ?? []) if (p.name in params && params[p.name] !== p.default) out[p.name] = params[p.name];
+  return out;
+}
+
 function accepts(p, v) {
   if (typeof v !== "number") return true;
   return (p.min === null || p.min === undefined || v >= p.min) && (p.max === null || p.max === undefined || v <= p.max);

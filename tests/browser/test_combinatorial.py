@@ -88,3 +88,18 @@ def test_a_car_is_refused_before_any_request(page: Applet) -> None:
     expect(run).to_be_disabled()
     expect(run).to_have_attribute("title", re.compile("plans only for holonomic, diff_drive"))
     page.choose_planner("rrt-connect")  # the page is shared: leave it on a planner for any robot
+
+
+def test_switching_planners_keeps_what_the_user_chose_not_the_old_defaults(page: Applet) -> None:
+    """RRT shortcuts its path by default, the Voronoi roadmap does not (its path keeps its
+    clearance): the old default does not carry over, a value the user set does."""
+    page.open_example("maze_holonomic")
+    page.choose_planner("rrt")
+    page.wait("p.settings.params.shortcut === true")
+    field = page.page.locator("#planner-form input[name=time_limit]")
+    field.fill("5")
+    field.press("Tab")
+    page.wait("p.settings.params.time_limit === 5")
+    page.choose_planner("voronoi")
+    page.wait("p.settings.params.shortcut === false && p.settings.params.time_limit === 5")
+    assert page.page.locator("#planner-form input[name=shortcut]").is_checked() is False
