@@ -179,7 +179,7 @@ export function structuresRoom(root, app) {
       drawnKey = key;
       const w = Math.max(1, Math.round(camera.width * camera.dpr)), h = Math.max(1, Math.round(camera.height * camera.dpr));
       if (canvas.width !== w || canvas.height !== h) { canvas.width = w; canvas.height = h; }
-      const part = view.partition && kind ? { ...view.partition, bounds: sc.bounds } : null;
+      const part = view.partition && kind ? { ...view.partition, bounds: view.partition.box ?? sc.bounds } : null;
       paintStructures(ctx, camera, { partition: part, volumes: volume ? view.volumes : null, obstacles: sc.obstacles });
       canvas.dataset.draws = String(++draws);
     },

@@ -136,3 +136,37 @@ def test_refusals_have_codes_and_czech(client):
     r = client.post("/api/structures?lang=cs", json={"scenario": MAZE, "kind": "hgrid",
                                                      "params": {"cell": 0.01}})
     assert r.json()["detail"][0]["type"] == "structures.level_cells"
+
+
+@pytest.mark.parametrize("kind", ["grid", "hgrid", "quadtree"])
+def test_obstacles_beyond_the_bounds_reach_the_narrow_phase(client, kind):
+    """Obstacles may lie outside the bounds (within the scene's extent) and a query pose
+    anywhere: every obstacle the robot meets is a candidate and is reported colliding."""
+    sq = [[0.3, -0.25], [0.3, 0.25], [-0.3, 0.25], [-0.3, -0.25]]
+    sc = {"name": "t", "bounds": [0, 0, 10, 10],
+          "obstacles": [[[10.1, 4], [12, 4], [12, 6], [10.1, 6]],  # wholly outside
+                        [[9.5, 8], [11, 8], [11, 9], [9.5, 9]],  # across the edge
+                        [[-3, -3], [-1, -3], [-1, -1]]],
+          "robot": {"model": "holonomic", "footprint": sq}, "start": [2, 2, 0],
+          "goal": [5, 5, 0]}
+    polys = _polys(sc)
+    for pose in ([9.9, 5, 0], [10.5, 8.5, 0.4], [11, 5, 0], [-1.5, -2.5, 0], [3, 3, 0]):
+        out = _post(client, "", {"scenario": sc, "kind": kind, "pose": pose}).json()
+        q = out["query"]
+        foot = shapely.Polygon(transform_points(np.array([pose]), np.array(sq))[0])
+        truth = [j for j, p in enumerate(polys) if p.intersects(foot)]
+        assert q["colliding"] == truth, pose
+        assert set(truth) <= set(q["candidates"]), pose
+        for c in q["cells"]:  # the cells visited are the partition's, each meeting the box
+            assert shapely.box(*c["box"]).intersects(shapely.box(*q["box"]))
+            if kind == "grid":
+                assert c["box"][2] - c["box"][0] == pytest.approx(out["sides"][0])
+    assert shapely.box(*out["box"]).covers(shapely.union_all(polys))
+
+
+@pytest.mark.parametrize("kind", ["grid", "hgrid"])
+def test_a_vanishing_cell_is_refused_quickly_in_a_short_message(client, kind):
+    r = _post(client, "", {"scenario": MAZE, "kind": kind, "params": {"cell": 1e-300}})
+    item = r.json()["detail"][0]
+    assert r.status_code == 413 and item["loc"] == ["params", "cell"]
+    assert len(item["msg"]) < 100 and item["type"] != "unknown", item

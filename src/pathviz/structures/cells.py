@@ -10,7 +10,7 @@ import shapely
 from numpy.typing import NDArray
 
 __all__ = ["Cells", "Visit", "TooManyCells", "MAX_CELLS", "members_of", "polygons_of",
-           "default_cell"]
+           "default_cell", "scene_box"]
 
 MAX_CELLS = 40_000
 """Most cells one partition may have (a request asking for more is refused)."""
@@ -91,3 +91,24 @@ def default_cell(bounds: NDArray[np.float64] | tuple[float, ...]) -> float:
     2.0
     """
     return float(max(bounds[2] - bounds[0], bounds[3] - bounds[1])) / 16
+
+
+def scene_box(bounds: NDArray[np.float64] | tuple[float, ...],
+              obstacles: list[NDArray[np.float64]], cell: float | None = None
+              ) -> NDArray[np.float64]:
+    """``bounds`` grown to hold every obstacle (a scene's obstacles may reach past its bounds),
+    by whole cells of side ``cell`` from the bounds' corners when given, so that the cells inside
+    the bounds stay where they were.
+
+    >>> scene_box((0, 0, 4, 4), [np.array([[3.0, 1.0], [5.5, 1.0], [5.5, 2.0]])], 1.0).tolist()
+    [0.0, 0.0, 6.0, 4.0]
+    """
+    b = np.asarray(bounds, dtype=np.float64)
+    if not obstacles:
+        return b
+    pts = np.vstack(obstacles)
+    lo, hi = np.minimum(b[:2], pts.min(axis=0)), np.maximum(b[2:], pts.max(axis=0))
+    if cell is not None:
+        lo = b[:2] - np.ceil((b[:2] - lo) / cell) * cell
+        hi = b[2:] + np.ceil((hi - b[2:]) / cell) * cell
+    return np.concatenate([lo, hi])

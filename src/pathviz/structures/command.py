@@ -10,7 +10,7 @@ from typing import Any
 
 import numpy as np
 
-from pathviz.structures.cells import Cells, default_cell
+from pathviz.structures.cells import Cells, default_cell, scene_box
 from pathviz.structures.counts import narrow_phase_counts
 from pathviz.structures.hgrid import hierarchical_grid
 from pathviz.structures.quadtrees import quadtree
@@ -38,11 +38,12 @@ def _out(text: str) -> None:
 
 
 def _partition(kind: str, bounds: Any, obstacles: list[Any]) -> Cells:
-    b = np.asarray(bounds, dtype=np.float64)
+    cell = default_cell(np.asarray(bounds, dtype=np.float64))
+    b = scene_box(bounds, obstacles, None if kind == "quadtree" else cell)  # obstacles beyond too
     if kind == "grid":
-        return uniform_grid(b, obstacles, default_cell(b))
+        return uniform_grid(b, obstacles, cell)
     if kind == "hgrid":
-        return hierarchical_grid(b, obstacles, default_cell(b), 4)
+        return hierarchical_grid(b, obstacles, cell, 4)
     return quadtree(b, obstacles, 2, 6)
 
 

@@ -54,6 +54,10 @@ def hierarchical_grid(bounds: NDArray[np.float64], obstacles: list[NDArray[np.fl
     [(0, [0]), (2, [1])]
     """
     bounds = np.asarray(bounds, dtype=np.float64)
+    many = max(1.0, (bounds[2] - bounds[0]) / cell) * max(1.0, (bounds[3] - bounds[1]) / cell)
+    if many > 1e12:  # before ceil: a tiny cell would make huge numbers
+        raise TooManyCells(f"the finest level has {many:.3g} cells, at most {MAX_CELLS}: "
+                           "a larger cell")
     nx0, ny0 = _size(bounds, cell)
     if nx0 * ny0 > MAX_CELLS:
         raise TooManyCells(f"the finest level has {nx0 * ny0} cells, at most {MAX_CELLS}: "

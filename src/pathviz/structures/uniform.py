@@ -25,6 +25,8 @@ def grid_boxes(bounds: NDArray[np.float64], cell: float) -> tuple[NDArray[np.flo
     row by row (cell ``iy * nx + ix``), and its size ``nx``, ``ny``. The last row and column may
     stick out of the bounds."""
     x0, y0, x1, y1 = (float(v) for v in bounds)
+    if (many := max(1.0, (x1 - x0) / cell) * max(1.0, (y1 - y0) / cell)) > 1e12:
+        raise TooManyCells(f"{many:.3g} cells, at most {MAX_CELLS}: a larger cell")  # before ceil
     nx = max(1, math.ceil((x1 - x0) / cell - 1e-9))
     ny = max(1, math.ceil((y1 - y0) / cell - 1e-9))
     if nx * ny > MAX_CELLS:

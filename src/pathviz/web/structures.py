@@ -23,7 +23,7 @@ from pathviz.structures import (
     robot_volumes,
     uniform_grid,
 )
-from pathviz.structures.cells import TooManyCells, default_cell, polygons_of
+from pathviz.structures.cells import TooManyCells, default_cell, polygons_of, scene_box
 from pathviz.structures.volumes import Volumes
 
 __all__ = ["partition", "volumes", "counts", "MAX_PAIRS"]
@@ -46,8 +46,8 @@ def _poses(model: RobotModel, poses: list[list[float]], field: str | None
     return np.array([model.normalize(np.array(p)) for p in poses]).reshape(-1, model.dim)
 
 
-def _build(sc: Scenario, kind: str, p: dict[str, Any]) -> Cells:
-    b, obs = np.asarray(sc.bounds, dtype=np.float64), _obstacles(sc)
+def _build(sc: Scenario, kind: str, p: dict[str, Any], b: NDArray[np.float64]) -> Cells:
+    obs = _obstacles(sc)
     try:
         if kind == "grid":
             return uniform_grid(b, obs, p["cell"])
@@ -64,7 +64,9 @@ def partition(sc: Scenario, kind: str, params: dict[str, Any],
     """The cells of ``kind`` holding obstacles (every leaf for a quadtree), and what the robot at
     ``pose`` (default the start) visits: cells, candidates and the obstacles it truly meets."""
     p = {**params, "cell": params.get("cell") or default_cell(sc.bounds)}
-    cells = _build(sc, kind, p)
+    # over the obstacles beyond the bounds too: a robot there meets them
+    extent = scene_box(sc.bounds, _obstacles(sc), None if kind == "quadtree" else p["cell"])
+    cells = _build(sc, kind, p, extent)
     keep = [i for i in range(len(cells))
             if cells.leaf[i] and (kind == "quadtree" or len(cells.members[i]))]
     model = build_model(sc.robot)
@@ -74,9 +76,9 @@ def partition(sc: Scenario, kind: str, params: dict[str, Any],
     box = np.array([*allpts.min(axis=0), *allpts.max(axis=0)])
     visit = cells.query(box)
     polys = polygons_of(_obstacles(sc))
-    feet = shapely.polygons(outlines)
-    meets = [int(j) for j in visit.candidates if shapely.intersects(feet, polys[j]).any()]
-    return {"kind": kind, "params": p, "sides": list(cells.sides),
+    feet = shapely.union_all(shapely.polygons(outlines))
+    meets = np.flatnonzero(shapely.intersects(polys, feet)).tolist() if len(polys) else []
+    return {"kind": kind, "params": p, "sides": list(cells.sides), "box": extent.tolist(),
             "cells_total": int(np.count_nonzero(cells.leaf)),
             "cells": [{"box": cells.boxes[i].tolist(), "level": int(cells.level[i]),
                        "obstacles": cells.members[i].tolist()} for i in keep],
