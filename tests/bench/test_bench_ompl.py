@@ -7,6 +7,7 @@ scenario, writes its log, and OMPL's ``readBenchmarkLog`` (the code of
 
 from __future__ import annotations
 
+import os
 import sqlite3
 import sys
 from pathlib import Path
@@ -48,8 +49,14 @@ def ompl_log(tmp_path_factory: pytest.TempPathFactory) -> Path:
     b.addPlanner(og.RRTConnect(ss.getSpaceInformation()))
     req = ot.Request()
     req.maxTime, req.runCount, req.displayProgress = 1.0, 2, False
-    b.benchmark(req)
-    path = tmp_path_factory.mktemp("ompl") / "ompl.log"
+    folder = tmp_path_factory.mktemp("ompl")
+    here = os.getcwd()
+    os.chdir(folder)  # OMPL writes a console log into the working folder
+    try:
+        b.benchmark(req)
+    finally:
+        os.chdir(here)
+    path = folder / "ompl.log"
     b.saveResultsToFile(str(path))
     return path
 
