@@ -119,6 +119,21 @@ def test_a_gap_the_disc_fits_but_the_grown_corners_close_is_not_called_impassabl
            "disc itself may still pass a gap up to 4.5 % wider than it" in r.finished.reason
 
 
+@pytest.mark.parametrize("where", ["start", "goal", "both"])
+def test_a_start_or_goal_on_a_cells_centroid_is_joined_to_the_graph(where):
+    from pathviz.combinatorial.trapezoid import decompose
+
+    obs = [[[4, 4], [6, 4], [6, 6], [4, 6]]]
+    cells = decompose(free_space((0, 0, 10, 10), [np.array(o, dtype=float) for o in obs], DISC))
+    c = cells.centroids()
+    left, right = c[np.argmin(c[:, 0])].tolist(), c[np.argmax(c[:, 0])].tolist()
+    ends = {"start": (left, [9, 9]), "goal": ([1, 1], right), "both": (left, left)}[where]
+    sc = scene(obs, [*ends[0], 0.0], [*ends[1], 1.0])
+    r = collect(plan(sc, "trapezoid", {"flood_fill": False}), keep=True)
+    assert r.solved, r.finished.reason
+    assert path_problems(sc, r.solution.to_dict(), 0.1) == []  # type: ignore[union-attr]
+
+
 def test_cars_and_unknown_searches_are_refused_at_the_field():
     with pytest.raises(ScenarioError, match="plans only for the robot models"):
         plan(example_as("open_dubins", "dubins"), "trapezoid")

@@ -57,11 +57,10 @@ class Trapezoid(GraphPlanner):
                 self.stop = self.outside_grown(space, where, pose)
                 return None
             v = graph.add_vertex(x, y)
-            if graph.distance(v, cell) > 0:
-                graph.add_edge(v, cell)
+            graph.add_edge(v, cell)  # of weight 0 when it stands on the centroid
             ends.append((v, cell))
         (s, cs), (t, ct) = ends
-        if cs == ct and graph.distance(s, t) > 0:
+        if cs == ct:
             graph.add_edge(s, t)  # one convex cell holds both
         self.cells = d
         self.start_cell, self.goal_cell = cs, ct
