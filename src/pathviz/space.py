@@ -111,14 +111,16 @@ class PlanningSpace:
             return hit or Collision(end, JACKKNIFE)
         return self._first_hit(poses, todo, first)
 
-    def extend_motion(self, a: NDArray, b: NDArray, limit: float, keep_start: bool
-                      ) -> tuple[LocalPath, bool, Collision | None] | None:
+    def extend_motion(self, a: NDArray, b: NDArray, limit: float, keep_start: bool,
+                      whole: bool = False) -> tuple[LocalPath, bool, Collision | None] | None:
         """A tree's step: the local path from ``a`` to ``b`` cut to its first ``limit`` of cost
         (``keep_start``: a start tree's) or its last (a goal tree's), whether it was not cut,
         and its first collision; None when steering gives no path.
 
         The pose the cut path ends in (or, for a goal tree, starts from) is checked, the other
         end is the tree's node. Same answer as steer, prefix or suffix, then check_motion.
+        With ``whole`` (a tree joining another) only a path within ``limit`` is checked, by
+        ``check_motion(path)``; a longer one comes back unchecked.
         """
         got: Any = UNDECIDED if self._step is None else self._step(a, b, limit, keep_start)
         if got is UNDECIDED:
@@ -126,14 +128,18 @@ class PlanningSpace:
             if path is None:
                 return None
             reached = path.cost <= limit
+            if whole:
+                return path, reached, self.check_motion(path) if reached else None
             if not reached:
                 path = path.prefix(limit) if keep_start else path.suffix(limit)
             return path, reached, self.check_motion(path, free_end=not keep_start)
         if got is None:
             return None
         path, reached, poses = got
+        if whole and not reached:
+            return path, False, None
         self.last_motion = poses
-        first = 1 if keep_start else 0
+        first = 1 if keep_start or whole else 0
         return path, reached, self._first_hit(poses, poses[first : len(poses) - 1 + first], first)
 
     def _first_hit(self, poses: NDArray[np.float64], todo: NDArray[np.float64],

@@ -107,7 +107,9 @@ def events(name: str, planner: str, seed: int, fused: bool) -> list[str]:
 @pytest.mark.parametrize(("name", "planner"), [("dead_end_uturn_reeds_shepp", "rrt-connect"),
                                                ("parallel_parking_reeds_shepp", "est"),
                                                ("narrow_passage_reeds_shepp", "rrt"),
-                                               ("dead_end_uturn_dubins", "rrt-connect")])
+                                               ("dead_end_uturn_dubins", "rrt-connect"),
+                                               ("parallel_parking_reeds_shepp", "kpiece"),
+                                               ("open_dubins", "kpiece")])
 def test_a_run_streams_the_same_events(name, planner):
     warm_up(["reeds_shepp", "dubins"])
     for seed in range(2):

@@ -156,17 +156,16 @@ class KPIECE(Planner):
                ) -> Generator[Event, None, int | None]:
         """A new node on the motion from ``node`` towards ``q`` (its free part), or None."""
         tree = self.tree
-        path = space.steer(tree.pose(node), q)
-        if path is None:
+        step = space.extend_motion(tree.pose(node), q, self.p["range"], True)
+        if step is None:
             return None
-        if path.cost > self.p["range"]:
-            path = path.prefix(self.p["range"])
-        hit = space.check_motion(path)
+        path, _, hit = step
         if hit is not None:
             yield self.rejected(space, tree, node, path, hit)
-            path = self.free_part(space, path, hit.index)
-            if path is None:
+            part = self.free_part(space, path, hit.index)
+            if part is None:
                 return None
+            path = part
         new = tree.add(path.end, node, path)
         self.nodes += 1
         self.edges += 1
@@ -191,10 +190,10 @@ class KPIECE(Planner):
             return tree.paths_from_root(new)
         if gap > self.p["range"]:
             return None
-        to = space.steer(pose, self.goal)
-        if to is None:
+        step = space.extend_motion(pose, self.goal, math.inf, True, whole=True)
+        if step is None:
             return None
-        hit = space.check_motion(to)
+        to, _, hit = step
         if hit is not None:
             yield self.rejected(space, tree, new, to, hit)
             return None

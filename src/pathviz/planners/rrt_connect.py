@@ -53,11 +53,15 @@ class RRTConnect(Planner):
         while self.stop_reason(term) is None:
             near, _ = tree.nearest(q)
             exact = space.exact_steering
-            path = (self.steer_from(space, tree, near, q) if exact else
-                    link(self, space, *((tree.pose(near), q) if tree.forward
-                                        else (q, tree.pose(near)))))
-            if path is not None and (not exact or path.cost <= self.p["range"]):
-                hit = space.check_motion(path)
+            ends = (tree.pose(near), q) if tree.forward else (q, tree.pose(near))
+            if exact:  # steered and, within the range, checked in one step
+                step = space.extend_motion(*ends, self.p["range"], tree.forward, whole=True)
+                path, fits, hit = (None, False, None) if step is None else step
+            else:
+                path = link(self, space, *ends)
+                fits = path is not None
+                hit = None if path is None else space.check_motion(path)
+            if fits and path is not None:
                 if hit is not None:
                     yield self.rejected(space, tree, near, path, hit, b=target)
                     return None
