@@ -26,7 +26,7 @@ import shapely
 from numpy.typing import NDArray
 
 __all__ = ["QUAD_SEGS", "MARGIN", "MAX_BOUNDARY", "TooLarge", "grown_radius", "free_space",
-           "rings", "holds", "boundary_size"]
+           "rings", "holds", "boundary_size", "clearance"]
 
 QUAD_SEGS = 4
 MARGIN = 1e-6
@@ -89,3 +89,20 @@ def holds(free: shapely.Geometry, x: float, y: float) -> bool:
 def boundary_size(free: shapely.Geometry) -> int:
     """The number of vertices on ``free``'s boundary rings."""
     return int(shapely.get_num_coordinates(free))
+
+
+def clearance(bounds: NDArray[np.float64] | list[float], obstacles: list[NDArray[np.float64]],
+              x: float, y: float) -> float:
+    """The distance (metres) from ``(x, y)``, inside the bounds, to the nearest obstacle or
+    edge of the bounds.
+
+    >>> clearance([0, 0, 10, 10], [np.array([[4.0, 4.0], [6.0, 4.0], [6.0, 6.0]])], 7.0, 5.0)
+    1.0
+    """
+    x0, y0, x1, y1 = (float(v) for v in bounds)
+    d = min(x - x0, x1 - x, y - y0, y1 - y)
+    if len(obstacles):
+        polys = shapely.union_all([shapely.Polygon(np.asarray(o, dtype=np.float64))
+                                   for o in obstacles])
+        d = min(d, float(shapely.distance(polys, shapely.Point(x, y))))
+    return d

@@ -24,10 +24,15 @@ from collections.abc import Generator
 from typing import Any, ClassVar
 
 import numpy as np
-import shapely
 from numpy.typing import NDArray
 
-from pathviz.combinatorial.free_space import MAX_BOUNDARY, TooLarge, boundary_size, free_space
+from pathviz.combinatorial.free_space import (
+    MAX_BOUNDARY,
+    TooLarge,
+    boundary_size,
+    clearance,
+    free_space,
+)
 from pathviz.combinatorial.graph_search import METHODS, Graph, Push, Settle, search
 from pathviz.events import EdgeAdded, Event, FrontierPushed, NodeAdded, NodeExpanded, TreeId
 from pathviz.params import Param
@@ -110,12 +115,8 @@ class GraphPlanner(Planner):
     def outside_grown(self, space: PlanningSpace, where: str, pose: NDArray[np.float64]) -> str:
         """Why the start or goal is not in the grown obstacles' free space, saying how far it
         truly is: beside a grown corner the disc itself may be free."""
-        x, y = float(pose[0]), float(pose[1])
-        x0, y0, x1, y1 = (float(v) for v in space.bounds)
-        walls = min(x - x0, x1 - x, y - y0, y1 - y)
-        obs = [shapely.Polygon(np.asarray(o, dtype=np.float64)) for o in space.checker.obstacles]
-        d = min(walls, float(shapely.distance(shapely.union_all(obs), shapely.Point(x, y)))
-                if obs else walls)
+        d = clearance(np.asarray(space.bounds), list(space.checker.obstacles), float(pose[0]),
+                      float(pose[1]))
         if d <= self.radius:
             return self.disc_outside(where)
         self.proven = True
