@@ -15,7 +15,7 @@ from combinatorial_scenes import BOUNDS, point_pairs
 from combinatorial_scenes import obstacles as random_obstacles
 from helpers import example_as
 from pathcheck import path_problems
-from pathviz.combinatorial.free_space import free_space
+from pathviz.combinatorial.free_space import free_space, grown_radius
 from pathviz.events import (
     CellAdded,
     EdgeAdded,
@@ -113,10 +113,11 @@ def test_a_gap_the_disc_fits_but_the_grown_corners_close_is_not_called_impassabl
     room = shapely.box(DISC, DISC, 10 - DISC, 10 - DISC).difference(shapely.union_all(
         [shapely.Polygon(o).buffer(DISC, quad_segs=64) for o in sc.obstacles]))
     assert not isinstance(room, shapely.MultiPolygon)  # the disc itself can pass
+    assert grown_radius(DISC) < 1.046 * DISC  # what the claim below rests on
     r = collect(plan(sc, planner, {"flood_fill": False}))
     assert r.finished.status is Status.NO_PATH
-    assert "no path exists for a disc 4.5 % wider than the robot's circumscribed one; that " \
-           "disc itself may still pass a gap up to 4.5 % wider than it" in r.finished.reason
+    assert "no path exists for a disc 4.6 % wider than the robot's circumscribed one; that " \
+           "disc itself may still pass a gap up to 4.6 % wider than it" in r.finished.reason
 
 
 @pytest.mark.parametrize("where", ["start", "goal", "both"])

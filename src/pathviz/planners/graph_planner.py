@@ -50,9 +50,9 @@ GRAPH_PARAMS = (SEARCH, *(Param("shortcut", bool, False, None, None, p.descripti
                           if p.name == "shortcut" else p for p in COMMON_PARAMS))
 Build = Generator[Event, None, tuple[Graph, int, int] | None]
 PROOF = ("the graph is complete among the obstacles grown by the robot's circumscribed radius "
-         "(polygons just outside the round offset, their corners up to 4.5 % farther): no path "
-         "exists for a disc 4.5 % wider than the robot's circumscribed one; that disc itself may "
-         "still pass a gap up to 4.5 % wider than it, and a robot that is smaller than its disc "
+         "(polygons just outside the round offset, their corners up to 4.6 % farther): no path "
+         "exists for a disc 4.6 % wider than the robot's circumscribed one; that disc itself may "
+         "still pass a gap up to 4.6 % wider than it, and a robot that is smaller than its disc "
          "in some direction may pass narrower ones")
 
 
@@ -122,7 +122,7 @@ class GraphPlanner(Planner):
         self.proven = True
         return (f"the {where} is {d:.3g} m from the nearest obstacle or edge, farther than the "
                 f"robot's circumscribed radius ({self.radius:.3g} m), but inside the obstacles "
-                f"grown by it, whose polygons reach up to 4.5 % farther at their corners")
+                f"grown by it, whose polygons reach up to 4.6 % farther at their corners")
 
     def pose(self, problem: Problem, xy: tuple[float, float]) -> NDArray[np.float64]:
         p = problem.start.copy()

@@ -39,7 +39,7 @@ class Trapezoid(GraphPlanner):
         "and the start and goal join the centroids of their cells. Then the search runs over "
         "it: A* with the straight-line distance to the goal as its heuristic, or Dijkstra "
         "(search). The method is complete for the grown polygons: if start and goal lie in "
-        "cells that no chain of neighbours joins, no path exists for a disc 4.5 % wider than "
+        "cells that no chain of neighbours joins, no path exists for a disc 4.6 % wider than "
         "the robot's (the grown corners reach that far), and the run says so. Use it to see how "
         "a planner can decide exactly whether a path exists; its paths zigzag through the "
         "cells' centres and are not short (shortcut straightens them afterwards). It plans "
