@@ -177,6 +177,32 @@ def test_big_scenes_are_bounded_in_time_and_size(monkeypatch):
     assert "more than the 100 this planner takes" in r.finished.reason
 
 
+@pytest.mark.parametrize(("planner", "kind"), [("trapezoid", CellAdded),
+                                               ("trapezoid", EdgeAdded),
+                                               ("visibility_graph", EdgeAdded)])
+def test_a_stop_while_the_structure_streams_ends_the_run_promptly(planner, kind):
+    import json
+    from pathlib import Path
+
+    from pathviz.planners.graph_planner import STOP_EVERY
+    from pathviz.problem import Termination
+
+    data = json.loads((Path(__file__).parents[2] / "benchmarks" / "scenes"
+                       / "forest_100_holonomic.json").read_text())
+    term = Termination()
+    events = plan(parse_scenario(data), planner, {"flood_fill": False, "max_nodes": 50_000},
+                  term=term)
+    seen = 0
+    for e in events:
+        seen += isinstance(e, kind)
+        if seen == 3:
+            break
+    term.cancel.set()
+    after = list(events)
+    assert after[-1].status is Status.STOPPED  # type: ignore[attr-defined]
+    assert len(after) <= STOP_EVERY + 1  # some thousands of cells or edges were left
+
+
 @settings(max_examples=12, deadline=None)
 @given(random_obstacles(max_count=4), st.data())
 def test_a_path_exists_exactly_when_start_and_goal_share_a_free_region(obs, data):

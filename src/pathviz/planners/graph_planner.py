@@ -41,7 +41,7 @@ from pathviz.problem import Problem, Termination
 from pathviz.space import PlanningSpace
 from pathviz.steering.base import LocalPath
 
-__all__ = ["GraphPlanner", "SEARCH", "GRAPH_PARAMS"]
+__all__ = ["GraphPlanner", "SEARCH", "GRAPH_PARAMS", "STOP_EVERY"]
 
 SEARCH = Param("search", str, "astar", None, None,
                "Graph search: A* (straight-line distance to the goal as its heuristic) or "
@@ -49,6 +49,7 @@ SEARCH = Param("search", str, "astar", None, None,
 GRAPH_PARAMS = (SEARCH, *(Param("shortcut", bool, False, None, None, p.description)
                           if p.name == "shortcut" else p for p in COMMON_PARAMS))
 Build = Generator[Event, None, tuple[Graph, int, int] | None]
+STOP_EVERY = 256  # streamed cells or edges between two looks at the time limit and a stop
 PROOF = ("the graph is complete among the obstacles grown by the robot's circumscribed radius "
          "(polygons just outside the round offset, their corners up to 4.6 % farther): no path "
          "exists for a disc 4.6 % wider than the robot's circumscribed one; that disc itself may "
@@ -102,6 +103,8 @@ class GraphPlanner(Planner):
         if self.stop_reason(term) is not None:
             return None
         yield from self.graph_events(space, problem, graph)
+        if self.stop_reason(term) is not None:
+            return None
         path = yield from self.search(graph, s, t, term)
         if path is None:
             return None
@@ -134,7 +137,9 @@ class GraphPlanner(Planner):
         poses = [self.pose(problem, graph.position(v)) for v in range(len(graph))]
         for v, p in enumerate(poses):
             yield NodeAdded(TreeId.ROADMAP, v, p)
-        for a, b, _ in graph.edges():
+        for k, (a, b, _) in enumerate(graph.edges()):
+            if k % STOP_EVERY == 0 and self.stop_reason(self.term) is not None:
+                return  # solve sees the stop
             path = space.steer(poses[a], poses[b])
             if path is not None:
                 self.edges += 1

@@ -14,7 +14,7 @@ from typing import Any
 
 from pathviz.combinatorial.trapezoid import decompose
 from pathviz.events import CellAdded
-from pathviz.planners.graph_planner import Build, GraphPlanner
+from pathviz.planners.graph_planner import STOP_EVERY, Build, GraphPlanner
 from pathviz.problem import Problem
 from pathviz.space import PlanningSpace
 
@@ -48,6 +48,8 @@ class Trapezoid(GraphPlanner):
     def build(self, space: PlanningSpace, problem: Problem, free: Any) -> Build:
         d = decompose(free)
         for k in range(len(d)):
+            if k % STOP_EVERY == 0 and self.stop_reason(self.term) is not None:
+                return None  # cut short: proven stays False
             yield CellAdded(k, tuple(d.polygon(k)), "free")
         graph = d.graph()
         ends = []
