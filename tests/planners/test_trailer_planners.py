@@ -97,3 +97,16 @@ def test_a_start_beyond_the_jack_knife_limit_is_refused() -> None:
         setup(bent, "rrt")
     assert exc.value.errors[0]["loc"] == ["start"] and "max_hitch_angle" in exc.value.errors[0][
         "msg"]
+
+
+def test_the_planner_list_says_why_in_english_and_czech() -> None:
+    from pathviz.web.catalog import planner_infos
+    from pathviz.web.i18n.texts import planners
+
+    en = {p.name: p.model_dump() for p in planner_infos()}
+    cs = {p.name: p.model_dump() for p in planners(planner_infos(), "cs")}
+    assert "trailer" not in en["prm"]["models"] and en["prm"]["why_not"].startswith("it joins")
+    assert "trailer" in en["hybrid-astar"]["models"] and "models" not in en["rrt"]
+    assert cs["kpiece"]["why_not"].startswith("konfigurace spojuje")
+    names = {q["name"] for q in en["rrt"]["params"]}
+    assert {"goal_position_tolerance", "goal_heading_tolerance", "goal_hitch_tolerance"} <= names
