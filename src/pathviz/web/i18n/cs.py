@@ -125,9 +125,11 @@ ERRORS: dict[str, str] = {
     "roadmap.overdue": "dotaz na ni se včas nezastavil",
     "pose.values": "počet čísel v konfiguraci robota {model}: má být {n}, ne {m}",
     "structures.grid_cells": "buněk by bylo {n}, nejvýše smí být {max}: zvolte větší buňku",
-    "structures.level_cells": "nejjemnější úroveň by měla {n} buněk, nejvýše smí mít {max}: zvolte větší buňku",
+    "structures.level_cells": ("nejjemnější úroveň by měla {n} buněk, nejvýše smí mít {max}: "
+                               "zvolte větší buňku"),
     "structures.tree_cells": "víc než {max} buněk: zvolte vyšší práh dělení nebo menší hloubku",
-    "structures.pairs": "{n} konfigurací krát {m} překážek je {pairs} dvojic, nejvýše smí být {max}",
+    "structures.pairs": ("{n} konfigurací krát {m} překážek je {pairs} dvojic, nejvýše smí "
+                         "být {max}"),
     "at.field": "{where}: {reason}",
 }
 
