@@ -158,8 +158,12 @@ def test_cli_prints_each_description_under_its_planner(capsys):
     out = capsys.readouterr().out
     for name in ("rrt-star", "prm-star", "kpiece"):
         block = out.split(f"\n{name}: ", 1)[1].split("\n    ", 1)[0]  # up to its first parameter
-        words = " ".join(line.strip() for line in block.splitlines()[1:])
+        lines = block.splitlines()[1:]
+        models = [ln for ln in lines if ln.startswith("  robot models: ")]
+        words = " ".join(ln.strip() for ln in lines if ln not in models)
         assert words == PLANNERS[name].description
+        assert len(models) == 1  # they join poses exactly: not for the trailer, which says why
+        assert models[0].split(" only")[0].endswith("dubins, reeds_shepp") and "hitch" in models[0]
     assert main(["planners", "--json"]) == 0
     doc = {p["name"]: p for p in json.loads(capsys.readouterr().out)}
     assert all(doc[n]["description"] == PLANNERS[n].description
