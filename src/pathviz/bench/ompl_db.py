@@ -21,6 +21,7 @@ from pathlib import Path
 from typing import Any
 
 from pathviz.bench.jobs import STATUS_ENUM, RunRecord
+from pathviz.scenario_error import ScenarioError
 
 __all__ = ["ResultsDb", "RUN_COLUMNS", "PROGRESS_COLUMNS", "settings_text"]
 
@@ -55,6 +56,11 @@ PROGRESS_COLUMNS: tuple[tuple[str, str], ...] = (("best_cost", "REAL"),
                                                  ("iterations", "INTEGER"))
 
 
+REQUIRED = {"experiments": {"id", "name", "setup"}, "plannerConfigs": {"id", "name", "settings"},
+            "runs": {"id", "experimentid", "plannerid"}, "progress": {"runid", "time"},
+            "enums": {"name", "value", "description"}}
+
+
 def settings_text(params: Mapping[str, Any]) -> str:
     """A planner configuration as OMPL writes one: ``name = value`` lines, each ended by ``;``."""
     return "".join(f"{k} = {json.dumps(params[k])}\n;" for k in sorted(params))
@@ -80,15 +86,31 @@ class ResultsDb:
 
     def __init__(self, path: str | Path) -> None:
         self.path = Path(path)
-        self.conn = sqlite3.connect(self.path)
-        self.conn.execute("PRAGMA foreign_keys = ON")
-        self.conn.executescript(SCHEMA)
+        try:
+            if self.path.is_dir() or not self.path.parent.is_dir():
+                raise sqlite3.OperationalError("not a file in an existing folder")
+            self.conn = sqlite3.connect(self.path)
+            self.conn.execute("PRAGMA foreign_keys = ON")
+            self._refuse_foreign_tables()
+            self.conn.executescript(SCHEMA)
+        except sqlite3.Error as exc:
+            raise ScenarioError.at(["db"], f"--db {self.path} cannot hold the results: {exc}") \
+                from None
         self._add_columns("runs", RUN_COLUMNS)
         self._add_columns("progress", PROGRESS_COLUMNS)
         for value, text in enumerate(STATUS_ENUM):
             self.conn.execute("INSERT OR IGNORE INTO enums VALUES (?, ?, ?)",
                               ("status", value, text))
         self.conn.commit()
+
+    def _refuse_foreign_tables(self) -> None:
+        """An existing table of OMPL's names must have OMPL's key columns (else it is another
+        program's, and nothing is changed in it)."""
+        for table, needed in REQUIRED.items():
+            have = {row[1] for row in self.conn.execute(f"PRAGMA table_info({table})")}
+            if have and not needed <= have:
+                raise sqlite3.DatabaseError(f"its table {table} is not OMPL's (columns: "
+                                            f"{', '.join(sorted(have))})")
 
     def _add_columns(self, table: str, columns: tuple[tuple[str, str], ...]) -> None:
         have = {row[1] for row in self.conn.execute(f"PRAGMA table_info({table})")}
