@@ -103,3 +103,34 @@ def test_a_budget_stop_is_not_called_complete(maze, planner):
     assert r.finished.status is Status.NO_PATH and "node budget of 100" in r.finished.reason
     assert "says nothing" in r.finished.reason and "complete" not in r.finished.reason
     assert sum(isinstance(e, CellAdded) for e in r.events) <= 100
+
+
+@pytest.mark.parametrize("spacing", [1e-9, 0.01, 0.03])
+def test_a_tiny_spacing_is_widened_to_the_sample_cap_not_an_error(spacing):
+    """Any spacing is widened to keep 10,000 samples at most, side by side rounding included
+    (a side of length l takes ceil(l / h) samples)."""
+    r = collect(plan(example_as("maze_holonomic", "holonomic"), "voronoi",
+                     {"spacing": spacing, "flood_fill": False}))
+    assert r.finished.status.value == "solved", r.finished.reason
+    assert path_problems(example_as("maze_holonomic", "holonomic"), r.solution.to_dict(),
+                         0.1) == []
+
+
+SMALL_BOX = [[0.3, -0.25], [0.3, 0.25], [-0.3, 0.25], [-0.3, -0.25]]
+BOX_DISC = float(np.hypot(0.3, 0.25))
+
+
+def test_a_gap_the_disc_passes_is_not_claimed_impassable_for_the_disc():
+    """Two wall ends 2.05 radii apart: the disc passes; a run that finds no path (the grown
+    corners close the gap) must not claim that the disc cannot pass."""
+    gap = 2.05 * BOX_DISC
+    obs = [[[5, 0], [5.3, 0], [5.3, 4], [5, 4]], [[5, 4 + gap], [5.3, 4 + gap], [5.3, 10], [5, 10]]]
+    sc = parse_scenario({"name": "t", "bounds": [0, 0, 10, 10], "obstacles": obs,
+                         "robot": {"model": "holonomic", "footprint": SMALL_BOX},
+                         "start": [2, 5, 0], "goal": [8, 5, 0]})
+    grown = shapely.union_all([shapely.Polygon(o).buffer(BOX_DISC, quad_segs=64) for o in obs])
+    room = shapely.box(BOX_DISC, BOX_DISC, 10 - BOX_DISC, 10 - BOX_DISC).difference(grown)
+    assert isinstance(room, shapely.Polygon)  # one region: the disc itself passes the gap
+    r = collect(plan(sc, "voronoi", {"flood_fill": False}))
+    assert r.solved or "no path exists for a disc that much wider" in r.finished.reason, \
+        r.finished.reason

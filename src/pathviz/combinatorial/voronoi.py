@@ -120,8 +120,14 @@ def sample_boundary(free: shapely.Geometry, spacing: float, limit: int = MAX_SAM
 
 def auto_spacing(free: shapely.Geometry, radius: float, samples: int = 0) -> float:
     """Half the disc's radius (then ``eps <= radius / 32``), or wider if the boundary would
-    take more than ``samples`` (default :data:`AUTO_SAMPLES`) points."""
-    return max(radius / 2, float(shapely.length(free)) / (samples or AUTO_SAMPLES))
+    take more than ``samples`` (default :data:`AUTO_SAMPLES`) points.
+
+    A side of length l takes ceil(l / h) <= l / h + 1 samples, so L / (samples - sides) keeps
+    the total within ``samples`` for a boundary of length L with ``sides`` sides."""
+    samples = samples or AUTO_SAMPLES
+    sides = len(shapely.get_coordinates(shapely.get_rings(shapely.get_parts(free))))
+    room = max(samples - sides, 1)
+    return max(radius / 2, float(shapely.length(free)) / room)
 
 
 def _triangles(points: NDArray[np.float64]) -> NDArray[np.int64]:

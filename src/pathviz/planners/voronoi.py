@@ -61,8 +61,11 @@ class VoronoiRoadmap(GraphPlanner):
                     "wider for a boundary that needs more than 4,000 samples; any spacing is "
                     "widened to keep 10,000 at most)", "m"),
               *GRAPH_PARAMS)
-    proof = ("the diagram is complete for the robot's circumscribed disc: its parts where the "
-             "disc fits join every start and goal that the disc can join")
+    proof = ("the diagram is complete among the obstacles grown by the robot's circumscribed "
+             "radius (their corners up to 4.6 % farther) up to its sampling error (at most half "
+             "the spacing): no path exists for a disc that much wider than the robot's "
+             "circumscribed one; that disc itself may still pass a slightly wider gap, and a "
+             "robot smaller than its disc in some direction may pass narrower ones")
 
     def build(self, space: PlanningSpace, problem: Problem, free: Any) -> Build:
         r = float(space.model.rho)
