@@ -119,6 +119,11 @@ def test_form_ranges_are_this_servers_caps(applet):
         for p in planner["params"]:
             if p["type"] == "bool":
                 continue
+            if p.get("choices"):  # one of a few words: a select of exactly those
+                select = applet.page.locator(f"#planner-form select[name={p['name']}]")
+                values = select.locator("option").evaluate_all("(os) => os.map((o) => o.value)")
+                assert values == p["choices"], (planner["name"], p["name"])
+                continue
             box = applet.page.locator(f"#planner-form input[name={p['name']}]")
             cap = limits["params"].get(p["name"])
             want_max = p["max"] if cap is None else min(p["max"], cap)
@@ -190,21 +195,21 @@ def test_a_file_the_applet_cannot_open_is_refused_with_all_its_problems(applet):
     assert applet.get("scenario") == before
 
 
-@pytest.mark.parametrize("case", ["start in collision", "trailer"])
+@pytest.mark.parametrize("case", ["start in collision", "trailer jack-knifed"])
 def test_run_is_off_on_an_invalid_scene(applet, case):
     block = [[2, 2], [6, 2], [6, 6], [2, 6]]
     scene = {"name": case, "bounds": [0, 0, 30, 20], "obstacles": [block],
              "robot": {"model": "holonomic", "footprint": DISC},
              "start": [4, 4, 0], "goal": [27, 17, 0]}
-    if case == "trailer":
-        scene["start"], scene["goal"] = [10, 10, 0, 0], [25, 15, 0, 0]
+    if case == "trailer jack-knifed":
+        scene["start"], scene["goal"] = [10, 10, 0, 1.5], [25, 15, 0, 0]  # the limit: 1 rad
         car = [[-1, -0.9], [3, -0.9], [3, 0.9], [-1, 0.9]]
         scene["robot"] = {"model": "trailer", "footprint": car, "turning_radius": 4,
                           "trailer": {"hitch_offset": 1, "hitch_length": 3, "max_hitch_angle": 1,
                                       "footprint": [[-1, -0.9], [2, -0.9], [2, 0.9], [-1, 0.9]]}}
     upload(applet, scene)
     expect(run_button(applet)).to_be_disabled()
-    why = "collides with obstacle 0" if case != "trailer" else "trailer"
+    why = "collides with obstacle 0" if case == "start in collision" else "max_hitch_angle"
     expect(applet.page.locator("#status")).to_contain_text(why)
     applet.page.locator("#scene").focus()
     applet.page.keyboard.press("r")

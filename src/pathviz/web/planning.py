@@ -101,12 +101,17 @@ def plan_once(job: Job, term: Termination, include_tree: bool = False,
             "tree_truncated": result.truncated}
 
 
+JACKKNIFE = "has its hitch angle beyond the trailer's max_hitch_angle"
+
+
 def _reason(checker: CollisionChecker, model: RobotModel, pose: list[float],
             index: list[int] | None = None) -> str | None:
     """Why ``pose`` is not free; ``index``: the file's index of each obstacle checked."""
-    hit = checker.first_collision(model.normalize(np.array(pose, dtype=np.float64))[None, :])
+    q = model.normalize(np.array(pose, dtype=np.float64))[None, :]
+    hit = checker.first_collision(q)
     if hit is None:
-        return None
+        beyond = getattr(model, "first_beyond", None)  # the trailer's jack-knife limit
+        return None if beyond is None or beyond(q) is None else JACKKNIFE
     if hit.obstacle == BOUNDS:
         return "leaves the bounds"
     return f"collides with obstacle {index[hit.obstacle] if index else hit.obstacle}"
@@ -140,7 +145,10 @@ def validate(data: Any) -> dict[str, Any]:
         reason = _reason(checker, model, getattr(sc, name), index)
         out[f"{name}_free"] = reason is None
         out[f"{name}_reason"] = reason
-        if reason is not None:
+        if reason == JACKKNIFE:  # the words run.py refuses such a pose with
+            errors.append({"loc": [name], "msg": f"the hitch angle of the {name} is beyond the "
+                                                 "trailer's max_hitch_angle"})
+        elif reason is not None:
             errors.append({"loc": [name], "msg": f"the robot's footprint at the {name} {reason}"})
     return {"valid": not errors, "errors": errors, **out,
             "cspace_obstacles": [o.tolist() for o in checker.cspace_obstacles()],
