@@ -39,7 +39,8 @@ export class RunCheck {
     const robot = state.scenario.robot.model;
     if (planner?.models && !planner.models.includes(robot)) {
       const vars = { planner: planner.label ?? planner.name, models: planner.models.join(", "), model: model?.label ?? robot };
-      out.push(t("why.planner_models", `${vars.planner} plans only for ${vars.models}, not for ${vars.model}`, vars));
+      const why = planner.why_not ? `: ${planner.why_not}` : "";  // in the page's language
+      out.push(t("why.planner_models", `${vars.planner} plans only for ${vars.models}, not for ${vars.model}`, vars) + why);
     }
     for (const e of serverSaid) out.push(`${locText(e.loc)}: ${e.msg}`);
     return out;

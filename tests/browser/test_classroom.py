@@ -121,7 +121,9 @@ def test_the_guided_start_in_czech_links_czech_lessons(chromium, live_server):
         # Each panel of the side bar links its lesson, in Czech.
         hrefs = a.page.eval_on_selector_all(".sidebar details .learn a",
                                             "ls => ls.map(l => l.href)")
-        assert len(hrefs) == 3 and all("/cs/tutorials/" in h for h in hrefs), hrefs
+        lessons = [h.split("/cs/tutorials/", 1)[1] for h in hrefs if "/cs/tutorials/" in h]
+        assert lessons == ["what-is-planning", "configuration-space", "rrt-connect",
+                           "collision-detection#structures"], hrefs
 
 
 def test_presenter_mode_at_1080p(chromium, live_server):

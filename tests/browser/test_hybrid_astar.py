@@ -56,7 +56,8 @@ def test_a_disc_robot_is_refused_with_the_reason(page: Applet) -> None:
     run = page.page.locator("[data-command=run]").first
     expect(run).to_be_disabled()
     expect(run).to_have_attribute("title", re.compile(
-        "Hybrid A\\* plans only for dubins, reeds_shepp, not for Holonomic"))
-    page.wait("p.statusText.includes('Hybrid A* plans only for dubins, reeds_shepp')")
+        "Hybrid A\\* plans only for dubins, reeds_shepp, trailer, not for Holonomic: its "
+        "motion primitives are the arcs of a car"))
+    page.wait("p.statusText.includes('Hybrid A* plans only for dubins, reeds_shepp, trailer')")
     page.screenshot("hybrid-astar-refused")
     page.choose_planner("rrt-connect")  # the page is shared: leave it on a planner for any robot

@@ -21,6 +21,8 @@ class Motion:
 class Space:
     """Free space whose motions cost ``factor`` times their straight-line length."""
 
+    exact_steering = True  # it joins any two poses (a trailer's space does not: no shortcuts)
+
     def __init__(self, factor: float) -> None:
         self.factor, self.checked = factor, 0
 
