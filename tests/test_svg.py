@@ -168,3 +168,25 @@ def test_forward_only_runs_have_no_dashes_and_no_rings(tmp_path, example, planne
     assert seen and not any(d for _, d in seen)
     assert check_cusps(scene, run) == 0
     check_headings(scene, load_example(example))
+
+
+def test_a_trailer_is_drawn_behind_its_hitch_at_start_and_goal(tmp_path):
+    """The trailer's outline sits where its own kinematics put it (behind the hitch, turned by
+    the hitch angle), computed here from the scenario format's definition, not at the car's
+    pose."""
+    sc = load_example("trailer_loading_bay")
+    sc = sc.model_copy(update={"start": [28.0, 14.0, math.pi, 0.6]})
+    out = tmp_path / "t.svg"
+    path = tmp_path / "t.json"
+    path.write_text(sc.model_dump_json(exclude_none=True))
+    main(["plan", str(path), "--planner", "rrt", "--set", "max_iterations=1", "--svg", str(out)])
+    drawn = [np.array([[float(v) for v in xy.split(",")] for xy in el.get("points").split()])
+             for el in ET.parse(out).getroot().iter("{http://www.w3.org/2000/svg}polyline")]
+    t, x, y, th, hitch = sc.robot.trailer, *sc.start
+    th1 = th - hitch  # trailer heading; its axle is hitch_length behind the hitch point
+    hx, hy = x - t.hitch_offset * math.cos(th), y - t.hitch_offset * math.sin(th)
+    ax, ay = hx - t.hitch_length * math.cos(th1), hy - t.hitch_length * math.sin(th1)
+    c, s = math.cos(th1), math.sin(th1)
+    want = np.array([[ax + c * px - s * py, ay + s * px + c * py] for px, py in t.footprint])
+    assert any(d.shape == (len(want) + 1, 2) and np.allclose(d[:-1], want, atol=2e-3)
+               for d in drawn)

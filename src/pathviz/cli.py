@@ -41,7 +41,7 @@ def _plan(args: argparse.Namespace) -> int:
         from pathviz.svg import render_svg
 
         svg = render_svg(scenario, result.events, s.space.model.footprints,
-                         s.space.checker.cspace_obstacles())
+                         s.space.checker.cspace_obstacles(), place=s.space.model.place)
         Path(args.svg).write_text(svg, encoding="utf-8")
     if args.json:
         doc = {"scenario": scenario.name, "planner": cls.name, "seed": args.seed,

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from xml.sax.saxutils import escape
 
 import numpy as np
@@ -27,6 +27,9 @@ __all__ = ["render_svg"]
 TREE_COLOURS = {TreeId.START: "#0072B2", TreeId.GOAL: "#E69F00", TreeId.ROADMAP: "#009E73"}
 PATH, REJECT, START, GOAL = "#D55E00", "#CC79A7", "#0072B2", "#E69F00"
 
+
+Place = Callable[[NDArray[np.float64]], list[NDArray[np.float64]]]
+"""World outlines of every body at each pose: (N, M, 2) arrays, one per body."""
 
 def _poly(pts: NDArray[np.float64], **attrs: str) -> str:
     p = " ".join(f"{x:.3f},{y:.3f}" for x, y in pts)
@@ -56,10 +59,13 @@ def _cusps(paths: Iterable[LocalPath]) -> NDArray[np.float64]:
 
 
 def render_svg(scenario: Scenario, events: Iterable[Event], footprints: list[NDArray[np.float64]],
-               cspace: list[NDArray[np.float64]] | None = None, width_px: int = 900) -> str:
+               cspace: list[NDArray[np.float64]] | None = None, width_px: int = 900,
+               place: Place | None = None) -> str:
     """The scene (y up), every tree or roadmap edge, rejected motions, and the solution on top.
 
-    Reverse driving is dashed; cusps are marked with rings.
+    Reverse driving is dashed; cusps are marked with rings. ``place`` puts every body at a pose
+    (the model's own: a trailer's body sits behind the hitch at its angle); without it each
+    footprint is placed rigidly at the pose.
     """
     xmin, ymin, xmax, ymax = scenario.bounds
     w, h = xmax - xmin, ymax - ymin
@@ -92,9 +98,12 @@ def render_svg(scenario: Scenario, events: Iterable[Event], footprints: list[NDA
     for path, tree in edges.values():
         body += _path(path, TREE_COLOURS[tree], u, step)
     reach = max(float(np.max(np.abs(fp))) for fp in footprints) * 1.3
+    def rigid(poses: NDArray[np.float64]) -> list[NDArray[np.float64]]:
+        return [transform_points(poses, fp) for fp in footprints]
+
     for pose, colour in ((scenario.start, START), (scenario.goal, GOAL)):
-        for fp in footprints:
-            pts = transform_points(np.array([pose], dtype=float), fp)[0]
+        for placed in (place or rigid)(np.array([pose], dtype=float)):
+            pts = placed[0]
             body.append(_poly(np.vstack([pts, pts[:1]]), fill=colour, fill_opacity="0.35",
                               stroke=colour, stroke_width=f"{1.5 * u:.3f}"))
         tip = (pose[0] + reach * np.cos(pose[2]), pose[1] + reach * np.sin(pose[2]))
