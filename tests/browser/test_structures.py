@@ -161,3 +161,34 @@ def test_lesson_demos_walk_the_broad_phase_and_count_the_volumes(chromium: Any,
         lesson.clean()
     finally:
         ctx.close()
+
+
+def test_a_scene_drawn_through_the_ui_is_partitioned_as_it_changes(page: Applet) -> None:
+    """A rectangle drawn with the mouse lands in the cells it meets; a second one is added to
+    the partition as soon as it is drawn."""
+    a = page
+    a.new_scene()
+    a.page.locator("#scene").focus()
+    a.page.select_option("#structure-kind", "grid")
+    a.page.select_option("#volume-kind", "aabb")
+
+    def draw(x0: float, y0: float, x1: float, y1: float) -> None:
+        a.page.keyboard.press("p")
+        for x, y in ((x0, y0), (x1, y0), (x1, y1), (x0, y1), (x0, y0)):
+            a.click_world(x, y)
+
+    draw(8, 4, 12, 9)
+    a.wait("p.obstacleCount === 1 && p.mode === 'idle' && p.structures.partition "
+           "&& p.structures.partition.cells.some((c) => c.obstacles.length)")
+    draw(20, 12, 24, 16)
+    a.wait("p.obstacleCount === 2 && p.structures.partition.cells.some((c) => "
+           "c.obstacles.includes(1)) && p.structures.volumes.obstacles.length === 2")
+    sc = a.get("scenario")
+    polys = [shapely.Polygon(o) for o in sc["obstacles"]]
+    for cell in _structures(a)["partition"]["cells"]:
+        assert cell["obstacles"] == [j for j, p in enumerate(polys)
+                                     if p.intersects(shapely.box(*cell["box"]))]
+    boxes = _structures(a)["volumes"]["obstacles"]
+    for b, p in zip(boxes, polys, strict=True):  # each obstacle's axis-aligned box
+        assert shapely.Polygon(b["polygon"]).normalize().equals_exact(p.envelope.normalize(), 1e-9)
+    a.screenshot("structures-drawn-scene")
