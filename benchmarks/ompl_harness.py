@@ -26,10 +26,13 @@ from shapely.geometry import Polygon
 from pathviz.run import setup
 from pathviz.scenario import Scenario
 
-__all__ = ["OmplScene", "PLANNERS", "RECHECK_RESOLUTION"]
+__all__ = ["OmplScene", "PLANNERS", "OPTIMAL", "RECHECK_RESOLUTION"]
 
 PLANNERS: dict[str, Any] = {"RRT": og.RRT, "RRTConnect": og.RRTConnect, "PRM": og.PRM,
-                            "KPIECE1": og.KPIECE1}
+                            "KPIECE1": og.KPIECE1, "RRTstar": og.RRTstar, "PRMstar": og.PRMstar}
+OPTIMAL = ("RRTstar", "PRMstar")
+"""Asymptotically optimal planners: solved with the path-length objective and a cost threshold of
+zero, which no path meets, so they use the whole time limit improving the path."""
 RECHECK_RESOLUTION = 0.05
 
 
@@ -63,6 +66,7 @@ class OmplScene:
             shapely.prepare(self.union)
         self.setup_s = time.perf_counter() - t0  # what the user builds once per scene
         self._pv = None
+        self.last_poses: np.ndarray | None = None
 
     def is_valid(self, state: Any) -> bool:
         x, y, yaw = state.getX(), state.getY(), state.getYaw()
@@ -101,6 +105,10 @@ class OmplScene:
             st.setY(pose[1])
             st.setYaw(math.remainder(pose[2], 2 * math.pi))  # OMPL's SO2 bounds: [-pi, pi]
         ss.setStartAndGoalStates(start, goal)
+        if planner in OPTIMAL:
+            objective = ob.PathLengthOptimizationObjective(si)
+            objective.setCostThreshold(ob.Cost(0.0))
+            ss.setOptimizationObjective(objective)
         ss.setPlanner(PLANNERS[planner](si))
         ss.setup()
         t1 = time.perf_counter()
@@ -112,6 +120,7 @@ class OmplScene:
         path = ss.getSolutionPath()
         poses = np.array([[s.getX(), s.getY(), s.getYaw()]
                           for s in (path.getState(i) for i in range(path.getStateCount()))])
+        self.last_poses = poses  # the path's states, for measures of its own (bench_optimal)
         if not self.recheck(poses):
             return False, True, t1 - t0, elapsed, None
         return True, False, t1 - t0, elapsed, path.length()
