@@ -67,6 +67,12 @@ class PlanningSpace:
     def steer(self, a: NDArray, b: NDArray) -> LocalPath | None:
         return self.model.steer(a, b)
 
+    @property
+    def obstacles(self) -> list[NDArray[np.float64]]:
+        """The scene's polygons ((k, 2) vertices each), for planners that build on the geometry
+        itself (the combinatorial ones)."""
+        return self.checker.obstacles
+
     def is_valid(self, pose: NDArray) -> bool:
         if self._beyond is not None and self._beyond(pose[None, :]) is not None:
             return False

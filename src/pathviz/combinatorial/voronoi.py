@@ -197,15 +197,17 @@ def _ridges(tri: NDArray[np.int64]) -> tuple[NDArray[np.int64], NDArray[np.int64
 
 
 def diagram(bounds: NDArray[np.float64] | list[float], obstacles: list[NDArray[np.float64]],
-            radius: float, spacing: float) -> Diagram:
+            radius: float, spacing: float, free: shapely.Geometry | None = None) -> Diagram:
     """The diagram of the free space, on which a disc of ``radius`` metres fits, from boundary
     samples at most ``spacing`` metres apart (see the module's text for the error bound).
+    ``free``: :func:`free_space` of ``bounds`` and ``obstacles`` when the caller has it already.
 
     >>> d = diagram([0, 0, 10, 4], [], 0.5, 0.25)
     >>> bool(np.allclose(d.points[d.clearance > 1.9][:, 1], 2.0))  # the corridor's midline
     True
     """
-    free = free_space(bounds, obstacles)
+    if free is None:
+        free = free_space(bounds, obstacles)
     pts, lab = sample_boundary(free, spacing)
     b = np.asarray(bounds, dtype=np.float64)
     far = 4 * math.hypot(b[2] - b[0], b[3] - b[1])

@@ -84,7 +84,7 @@ class GraphPlanner(Planner):
 
     def solve(self, space: PlanningSpace, problem: Problem, term: Termination) -> Solve:
         self.radius = r = float(space.model.rho)
-        obstacles = [np.asarray(o, dtype=np.float64) for o in space.checker.obstacles]
+        obstacles = [np.asarray(o, dtype=np.float64) for o in space.obstacles]
         free = free_space(np.asarray(space.bounds), obstacles, r)
         if (n := boundary_size(free)) > MAX_BOUNDARY:
             self.stop = (f"the free space's boundary has {n:,} vertices, more than the "
@@ -118,7 +118,7 @@ class GraphPlanner(Planner):
     def outside_grown(self, space: PlanningSpace, where: str, pose: NDArray[np.float64]) -> str:
         """Why the start or goal is not in the grown obstacles' free space, saying how far it
         truly is: beside a grown corner the disc itself may be free."""
-        d = clearance(np.asarray(space.bounds), list(space.checker.obstacles), float(pose[0]),
+        d = clearance(np.asarray(space.bounds), list(space.obstacles), float(pose[0]),
                       float(pose[1]))
         if d <= self.radius:
             return self.disc_outside(where)

@@ -133,7 +133,7 @@ class HybridAStar(Planner):
                 segs += [arc(Kind.LEFT, step, direction, r * n / k),
                          arc(Kind.RIGHT, step, direction, r * n / k)]
         self.segments = segs
-        obstacles = [np.asarray(o, dtype=np.float64) for o in space.checker.obstacles]
+        obstacles = [np.asarray(o, dtype=np.float64) for o in space.obstacles]
         self.grid = DistanceGrid(np.asarray(space.bounds), obstacles,
                                  reference_radius(model.footprint), problem.goal)
         self.goal = problem.goal

@@ -54,7 +54,7 @@ class QuadtreePlanner(GraphPlanner):
              "blocked")
 
     def build(self, space: PlanningSpace, problem: Problem, free: Any) -> Build:
-        qt = decompose(space.bounds, space.checker.obstacles, float(space.model.rho),
+        qt = decompose(space.bounds, space.obstacles, float(space.model.rho),
                        self.p["depth"])
         if len(qt.order) > self.p["max_nodes"]:  # cells count as nodes: the stream is bounded
             self.stop = (f"the quadtree has {len(qt.order)} cells at depth {qt.depth}, more than "

@@ -69,9 +69,9 @@ class VoronoiRoadmap(GraphPlanner):
 
     def build(self, space: PlanningSpace, problem: Problem, free: Any) -> Build:
         r = float(space.model.rho)
-        room = free_space(space.bounds, space.checker.obstacles)
+        room = free_space(space.bounds, space.obstacles)
         h = max(self.p["spacing"] or auto_spacing(room, r), auto_spacing(room, 0, MAX_SAMPLES))
-        d = diagram(space.bounds, space.checker.obstacles, r, h)
+        d = diagram(space.bounds, space.obstacles, r, h, free=room)
         joins = []
         for where, pose in (("start", problem.start), ("goal", problem.goal)):
             p = np.asarray(pose[:2], dtype=np.float64)
