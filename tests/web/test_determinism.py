@@ -84,10 +84,9 @@ def test_library_rest_and_websocket_agree(client, talk, helpers, model, planner,
     assert other != lib  # the seed matters: the agreement above is not between constant outputs
 
 
-@pytest.mark.parametrize("model", ["dubins", "reeds_shepp"])
-@pytest.mark.parametrize(("planner", "extra"), CAR_RUNS, ids=[n for n, _ in CAR_RUNS])
-def test_car_planners_agree_and_ignore_the_seed(client, talk, helpers, model, planner, extra):
-    scene, params = small_scene(model), {**BUDGET, **extra}
+def agree_for_any_seed(client, talk, helpers, scene, planner, params):  # type: ignore[no-untyped-def]
+    """A planner that draws no random numbers: the library's solved run at seed 7, equal over REST
+    and the WebSocket and at seed 8 too; returns its events (times stripped)."""
     lib = helpers.strip_times(helpers.reference(scene, planner, params, 7))
     assert lib[-1]["type"] == "finished" and lib[-1]["status"] == "solved", lib[-1]
     r = client.post("/api/plan", json={"scenario": scene, "planner": planner, "params": params,
@@ -99,6 +98,14 @@ def test_car_planners_agree_and_ignore_the_seed(client, talk, helpers, model, pl
         t.send(type="plan", scenario=scene, planner=planner, params=params, seed=7)
         assert helpers.strip_times(helpers.events_of(t.run_to_end())) == lib
     assert helpers.strip_times(helpers.reference(scene, planner, params, 8)) == lib
+    return lib
+
+
+@pytest.mark.parametrize("model", ["dubins", "reeds_shepp"])
+@pytest.mark.parametrize(("planner", "extra"), CAR_RUNS, ids=[n for n, _ in CAR_RUNS])
+def test_car_planners_agree_and_ignore_the_seed(client, talk, helpers, model, planner, extra):
+    scene, params = small_scene(model), {**BUDGET, **extra}
+    lib = agree_for_any_seed(client, talk, helpers, scene, planner, params)
     assert helpers.strip_times(helpers.reference(small_scene("reeds_shepp" if model == "dubins"
                                                              else "dubins"),
                                                  planner, params, 7)) != lib
@@ -108,17 +115,7 @@ def test_car_planners_agree_and_ignore_the_seed(client, talk, helpers, model, pl
 @pytest.mark.parametrize(("planner", "extra"), GRAPH_RUNS, ids=[n for n, _ in GRAPH_RUNS])
 def test_graph_planners_agree_and_ignore_the_seed(client, talk, helpers, model, planner, extra):
     scene, params = small_scene(model), {**BUDGET, **extra}
-    lib = helpers.strip_times(helpers.reference(scene, planner, params, 7))
-    assert lib[-1]["type"] == "finished" and lib[-1]["status"] == "solved", lib[-1]
-    r = client.post("/api/plan", json={"scenario": scene, "planner": planner, "params": params,
-                                       "seed": 7, "include_tree": True})
-    assert r.status_code == 200, r.text
-    assert helpers.strip_times(r.json()["tree"]) == lib
-    with client.websocket_connect("/ws/plan") as ws:
-        t = talk(ws)
-        t.send(type="plan", scenario=scene, planner=planner, params=params, seed=7)
-        assert helpers.strip_times(helpers.events_of(t.run_to_end())) == lib
-    assert helpers.strip_times(helpers.reference(scene, planner, params, 8)) == lib
+    lib = agree_for_any_seed(client, talk, helpers, scene, planner, params)
     other = helpers.reference(scene, planner, {**params, "search": "dijkstra"}, 7)
     assert helpers.strip_times(other) != lib  # the search shows in the events
 
