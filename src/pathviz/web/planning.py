@@ -52,6 +52,22 @@ class InputError(Exception):
         return cls(error_items(exc, prefix), 413 if exc.too_large else 422)
 
 
+def read_scenario(data: Any) -> Scenario:
+    """The request's scenario, or :class:`InputError` at ``scenario`` (422, or 413 if too large)."""
+    try:
+        return parse_scenario(data)
+    except ScenarioError as exc:
+        raise InputError.from_scenario(exc) from None
+
+
+def checked(fn: Any, *args: Any) -> Any:
+    """``fn(*args)``, a :class:`ScenarioError` it raises turned into :class:`InputError`."""
+    try:
+        return fn(*args)
+    except ScenarioError as exc:
+        raise InputError.from_scenario(exc, ()) from None
+
+
 @dataclass(frozen=True, slots=True)
 class Job:
     """A checked request: the parsed scenario, the planner's name and the capped params."""

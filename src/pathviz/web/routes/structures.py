@@ -14,7 +14,7 @@ from pathviz.structures.quadtrees import MAX_DEPTH
 from pathviz.web import structures
 from pathviz.web.errors import ERROR_RESPONSES
 from pathviz.web.jsonbody import JSONBodyRoute
-from pathviz.web.routes.teach import _run, _scenario  # the lesson endpoints' 422/413 wrapping
+from pathviz.web.planning import checked, read_scenario
 from pathviz.web.schemas import SCENARIO_FIELD, Strict
 
 __all__ = ["router", "StructureRequest", "VolumesRequest", "CountsRequest"]
@@ -67,21 +67,21 @@ async def post_structure(body: StructureRequest) -> dict[str, Any]:
     ``level`` and ``obstacles``; ``query``: the cells the robot's bounding box at ``pose``
     visits, the ``candidates`` they hold (they reach the narrow phase) and those it meets.
     """
-    sc = _scenario(body.scenario)
-    return await run_in_threadpool(_run, structures.partition, sc, body.kind,
+    sc = read_scenario(body.scenario)
+    return await run_in_threadpool(checked, structures.partition, sc, body.kind,
                                    body.params.model_dump(), body.pose)
 
 
 @router.post("/volumes", responses=ERROR_RESPONSES)
 async def post_volumes(body: VolumesRequest) -> dict[str, Any]:
     """Bounding volumes of one kind about the robot at poses and about every obstacle."""
-    sc = _scenario(body.scenario)
-    return await run_in_threadpool(_run, structures.volumes, sc, body.kind, body.poses)
+    sc = read_scenario(body.scenario)
+    return await run_in_threadpool(checked, structures.volumes, sc, body.kind, body.poses)
 
 
 @router.post("/counts", responses=ERROR_RESPONSES)
 async def post_counts(body: CountsRequest) -> dict[str, Any]:
     """Per kind of bounding volume, the robot-obstacle pairs it lets through to the exact test
     on ``poses``, beside the pairs that truly collide."""
-    sc = _scenario(body.scenario)
-    return await run_in_threadpool(_run, structures.counts, sc, body.poses)
+    sc = read_scenario(body.scenario)
+    return await run_in_threadpool(checked, structures.counts, sc, body.poses)

@@ -9,13 +9,13 @@ from fastapi import APIRouter
 from pydantic import Field
 from starlette.concurrency import run_in_threadpool
 
-from pathviz.scenario import Scenario, ScenarioError, parse_scenario
+from pathviz.scenario import ScenarioError
 from pathviz.web import demos
 from pathviz.web.deps import SettingsDep
 from pathviz.web.errors import ERROR_RESPONSES
 from pathviz.web.jsonbody import JSONBodyRoute
 from pathviz.web.limits import capped_params
-from pathviz.web.planning import InputError
+from pathviz.web.planning import InputError, checked, read_scenario
 from pathviz.web.schemas import SCENARIO_FIELD, SEED_MAX, Strict
 
 __all__ = ["router", "CurvesRequest", "SliceRequest", "StagesRequest", "QueriesRequest"]
@@ -78,20 +78,6 @@ class QueriesRequest(Strict):
                                              description="(start, goal) pairs, in order")
 
 
-def _scenario(data: dict[str, Any]) -> Scenario:
-    try:
-        return parse_scenario(data)
-    except ScenarioError as exc:
-        raise InputError.from_scenario(exc) from None
-
-
-def _run(fn: Any, *args: Any) -> Any:
-    try:
-        return fn(*args)
-    except ScenarioError as exc:
-        raise InputError.from_scenario(exc, ()) from None
-
-
 @router.post("/curves", response_model=CurvesResponse, responses=ERROR_RESPONSES)
 async def post_curves(body: CurvesRequest) -> dict[str, Any]:
     """All 6 Dubins or 48 Reeds-Shepp words between two poses, sorted by length.
@@ -109,8 +95,8 @@ async def post_slice(body: SliceRequest) -> dict[str, Any]:
     Per heading and obstacle: polygons (exterior and holes) of the reference points where the
     footprint at that heading touches the obstacle, and their area.
     """
-    sc = _scenario(body.scenario)
-    return await run_in_threadpool(_run, demos.slices, sc, list(body.thetas))
+    sc = read_scenario(body.scenario)
+    return await run_in_threadpool(checked, demos.slices, sc, list(body.thetas))
 
 
 @router.post("/collision/stages", responses=ERROR_RESPONSES)
@@ -122,9 +108,9 @@ async def post_stages(body: StagesRequest) -> dict[str, Any]:
     disc inside the footprint in a doomed cell: collides), ``exact`` (polygon test). With
     ``motion`` the motion is steered, sampled at ``resolution`` and every sample triaged.
     """
-    sc = _scenario(body.scenario)
+    sc = read_scenario(body.scenario)
     motion = (list(body.motion[0]), list(body.motion[1])) if body.motion else None
-    return await run_in_threadpool(_run, demos.stages, sc, [list(p) for p in body.poses], motion,
+    return await run_in_threadpool(checked, demos.stages, sc, [list(p) for p in body.poses], motion,
                                    body.resolution)
 
 
@@ -137,10 +123,10 @@ async def post_queries(body: QueriesRequest, settings: SettingsDep) -> dict[str,
     """
     from pathviz.planners.prm import PRM
 
-    sc = _scenario(body.scenario)
+    sc = read_scenario(body.scenario)
     try:
         params = capped_params(PRM, body.params, settings, settings.request_timeout_s)
     except ScenarioError as exc:
         raise InputError.from_scenario(exc, ()) from None
     queries = [(list(a), list(b)) for a, b in body.queries]
-    return await run_in_threadpool(_run, demos.prm_queries, sc, params, body.seed, queries)
+    return await run_in_threadpool(checked, demos.prm_queries, sc, params, body.seed, queries)
