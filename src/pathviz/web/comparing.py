@@ -14,10 +14,10 @@ from pathviz.events import Event
 from pathviz.params import resolve
 from pathviz.problem import Termination
 from pathviz.run import check_applies, get_planner, setup
-from pathviz.scenario import Scenario, ScenarioError, parse_scenario
+from pathviz.scenario import Scenario, ScenarioError
 from pathviz.web.gate import ComputeGate
 from pathviz.web.limits import capped_params
-from pathviz.web.planning import InputError
+from pathviz.web.planning import InputError, read_scenario
 from pathviz.web.schemas import SCENARIO_FIELD, SEED_MAX, ScenarioJSON, Strict
 from pathviz.web.settings import Settings
 
@@ -119,10 +119,7 @@ def prepare_compare(body: CompareRequest, settings: Settings) -> CompareJob:
     """Check counts, scenario, planners and params (capped as POST /api/plan caps them), and
     that start and goal are free; every error names its field."""
     _check_counts(body)
-    try:
-        scenario = parse_scenario(body.scenario)
-    except ScenarioError as exc:
-        raise InputError.from_scenario(exc) from None
+    scenario = read_scenario(body.scenario)
     entries: list[Entry] = []
     shown: list[dict[str, Any]] = []
     for i, choice in enumerate(body.planners):
