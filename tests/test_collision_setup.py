@@ -10,7 +10,7 @@ import shapely
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from pathviz._grid import bucket_lists
+from pathviz._grid import bucket_lists, signed_distances
 from pathviz.collision_setup import build, flat_obstacles
 from pathviz.geometry.clearance import clearance_grids
 from pathviz.geometry.discs import Cover
@@ -60,6 +60,43 @@ def test_grids_match_the_distances(obstacles, radius, inner, cell):
     if cover.inner_radius > 0 and len(obstacles) == 1:  # one obstacle: doomed is exact too
         sure = np.abs(d - depth) > 1e-6
         assert np.array_equal(doomed[sure], (d <= depth)[sure])
+
+
+@st.composite
+def large_polygons(draw):
+    """Star-shaped polygons of 12-40 vertices, up to 6 m across the bounds: many edges over many
+    cells, so the distances come edge band by edge band."""
+    cx, cy = draw(st.floats(2, 8)), draw(st.floats(2, 6))
+    n = draw(st.integers(12, 40))
+    ang = np.cumsum(draw(st.lists(st.floats(0.05, 2 * math.pi / n), min_size=n, max_size=n)))
+    r = np.array(draw(st.lists(st.floats(0.5, 6.0), min_size=n, max_size=n)))
+    pts = np.column_stack((cx + r * np.cos(ang), cy + r * np.sin(ang)))
+    return pts if shapely.Polygon(pts).is_valid else draw(large_polygons())
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.lists(large_polygons() | polygons(), min_size=1, max_size=3), st.floats(0.1, 1.5),
+       st.sampled_from([0.05, 0.1, 0.23]))
+def test_signed_distances_are_exact_within_reach_and_signed_beyond(obstacles, reach, cell):
+    verts, ostart = flat_obstacles(obstacles)
+    obox = shapely.bounds(shapely.polygons([shapely.LinearRing(o) for o in obstacles]))
+    nx, ny = math.ceil(10 / cell), math.ceil(8 / cell)
+    got = signed_distances(0.0, 0.0, cell, nx, ny, reach, np.ascontiguousarray(verts[:, 0]),
+                           np.ascontiguousarray(verts[:, 1]), ostart, obox)
+    gx, gy = np.meshgrid((np.arange(nx) + 0.5) * cell, (np.arange(ny) + 0.5) * cell,
+                         indexing="ij")
+    polys = [shapely.Polygon(o) for o in obstacles]
+    pts = shapely.points(gx.ravel(), gy.ravel())
+    # the minimum over the obstacles of each one's signed distance
+    each = [np.where(shapely.contains_xy(p, gx.ravel(), gy.ravel()),
+                     -shapely.distance(p.boundary, pts), shapely.distance(p.boundary, pts))
+            for p in polys]
+    want = np.min(each, axis=0).reshape(nx, ny)
+    near = np.abs(want) < reach - 1e-9
+    assert np.allclose(got[near], want[near], atol=1e-9)
+    far = np.abs(want) > reach + 1e-9
+    assert np.all(np.abs(got[far]) > reach)
+    assert np.array_equal(np.sign(got[far]), np.sign(want[far]))
 
 
 def brute_buckets(obox, pad, xmin, ymin, size, nbx, nby):

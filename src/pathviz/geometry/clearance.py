@@ -4,8 +4,9 @@ A cell is *safe* when no obstacle comes within the cover radius (plus half the c
 its centre: a robot whose covering discs all sit in safe cells touches nothing. A cell is
 *doomed* when an obstacle comes within the inscribed radius (minus half the diagonal) of its
 centre: a robot whose inscribed disc sits there certainly collides. Both come from one compiled
-pass (:func:`pathviz._grid.signed_distances`) that visits, for each obstacle, only the cells
-within reach of its bounding box and measures their centres' exact distance to it.
+pass (:func:`pathviz._grid.signed_distances`) that measures, for each obstacle, the exact
+distance of the cell centres within reach of its boundary, and tells the cells farther in by
+the even-odd rule.
 """
 
 from __future__ import annotations

@@ -29,19 +29,32 @@ class Cover:
     inner_radius: float
 
 
-def _cover(poly: shapely.Polygon, n: int) -> tuple[NDArray[np.float64], float]:
-    xmin, ymin, xmax, ymax = poly.bounds
-    edges = np.linspace(xmin, xmax, n + 1)
+def _strip(points: list[tuple[float, float]], x0: float, x1: float) -> list[tuple[float, float]]:
+    """The corners of the polygon's part with x0 <= x <= x1: its vertices there and the points
+    where its edges cross x = x0 and x = x1 (empty when the strip misses it). Plain floats: a
+    footprint has a handful of vertices."""
+    out = [p for p in points if x0 <= p[0] <= x1]
+    for (ax, ay), (bx, by) in zip(points, points[1:] + points[:1], strict=True):
+        if ax == bx:
+            continue
+        for x in (x0, x1):
+            if min(ax, bx) <= x <= max(ax, bx):
+                out.append((x, ay + (x - ax) / (bx - ax) * (by - ay)))
+    return out
+
+
+def _cover(points: list[tuple[float, float]], n: int) -> tuple[NDArray[np.float64], float]:
+    xs = [p[0] for p in points]
+    edges = np.linspace(min(xs), max(xs), n + 1).tolist()
     centres, radius = [], 0.0
     for x0, x1 in zip(edges, edges[1:], strict=False):
-        piece = poly.intersection(shapely.box(x0, ymin - 1, x1, ymax + 1))
-        if piece.is_empty:
+        pts = _strip(points, x0, x1)
+        if not pts:
             continue
-        _, py0, _, py1 = piece.bounds
-        c = np.array([(x0 + x1) / 2, (py0 + py1) / 2])
-        pts = shapely.get_coordinates(piece)
-        radius = max(radius, float(np.max(np.hypot(pts[:, 0] - c[0], pts[:, 1] - c[1]))))
-        centres.append(c)
+        ys = [p[1] for p in pts]
+        cx, cy = (x0 + x1) / 2, (min(ys) + max(ys)) / 2
+        radius = max(radius, max(math.hypot(x - cx, y - cy) for x, y in pts))
+        centres.append((cx, cy))
     return np.array(centres), radius
 
 
@@ -65,9 +78,10 @@ def cover_polygon(points: NDArray[np.float64], max_discs: int = 5) -> Cover:
 def _cover_of(data: bytes, shape: tuple[int, ...], max_discs: int) -> Cover:
     points = np.frombuffer(data, dtype=np.float64).reshape(shape)
     poly = shapely.Polygon(points)
+    corners = [(float(x), float(y)) for x, y in points]
     best: tuple[NDArray[np.float64], float] | None = None
     for n in range(1, max_discs + 1):
-        centres, radius = _cover(poly, n)
+        centres, radius = _cover(corners, n)
         # each extra disc costs a lookup; take it only for a clearly tighter cover
         if best is None or radius < 0.85 * best[1]:
             best = (centres, radius)
