@@ -14,9 +14,12 @@ pathviz runs with its default parameters and is timed twice per run: *with set-u
 waits for on a scene seen for the first time (the set-up cache emptied first): reading the
 scenario, building the run (``pathviz.run.setup``) and planning; *plan* is the run alone. Each
 pathviz path must pass the independent check of tests/pathcheck.py; a path that fails counts as a
-failure ('inv'), as does an OMPL path that pathviz's checker rejects. Unsolved runs count as the
-time limit. Medians over the seeds; ratio = pathviz median / OMPL median, geometric means over the
-scenes. "best" takes each side's planner with the lowest median time on that scene.
+failure ('inv'), as does an OMPL path that pathviz's checker rejects (OMPL checks motions at its
+default resolution, 1 % of the space's extent, coarser than pathviz's guarantee); since that can
+flatter pathviz, the ratios are also given against OMPL with those paths counted as solved at
+their time ('lenient'). Unsolved runs count as the time limit. Medians over the seeds; ratio =
+pathviz median / OMPL median, geometric means over the scenes. "best" takes each side's planner
+with the lowest median time on that scene.
 """
 
 from __future__ import annotations
@@ -52,12 +55,16 @@ class Runs:
 
     times: list[float] = field(default_factory=list)
     plan: list[float] = field(default_factory=list)  # pathviz: the run alone
+    lenient: list[float] = field(default_factory=list)  # OMPL: its rejected paths as solved
     lengths: list[float] = field(default_factory=list)
     solved: int = 0
     invalid: int = 0
 
     def median(self, plan: bool = False) -> float:
         return statistics.median(self.plan if plan else self.times)
+
+    def lenient_median(self) -> float:
+        return statistics.median(self.lenient)
 
     def rate(self) -> str:
         bad = f"/{self.invalid}inv" if self.invalid else ""
@@ -112,7 +119,8 @@ def main() -> None:
       f"ok = solved with a valid path / runs\npv+setup = pathviz first run on a fresh scene "
       f"(parse + set-up + plan), pv plan = the run alone; OMPL = solve() only\n\n")
     head = (f"{'scene':28} {'pathviz':12} {'ok':>6} {'pv+setup':>9} {'pv plan':>8} | "
-            f"{'OMPL':11} {'ok':>6} {'solve':>8} | {'r setup':>7} {'r plan':>7}\n")
+            f"{'OMPL':11} {'ok':>6} {'solve':>8} {'lenient':>8} | {'r setup':>7} {'r plan':>7} "
+            f"{'r len':>7}\n")
     ratios: dict[str, list[tuple[float, float, float]]] = {"rrt-connect": [], "best": []}
     for sc in scenes(args.scenes):
         om = OmplScene(sc)
@@ -139,6 +147,7 @@ def main() -> None:
                     r.solved += ok
                     r.invalid += bad
                     r.times.append(solve if ok else limit)
+                    r.lenient.append(solve if ok or bad else limit)
                     omsetup.append(prep)
                     if ok and olength is not None:
                         r.lengths.append(olength)
@@ -147,22 +156,26 @@ def main() -> None:
             b = ompl.get(o) if o is not None else None
             left = (f"{p:12} {a.rate():>6} {a.median() * 1e3:9.1f} {a.median(True) * 1e3:8.1f}"
                     if a else f"{'-':12} {'':>6} {'':>9} {'':>8}")
-            right = (f"{o:11} {b.rate():>6} {b.median() * 1e3:8.1f}" if b
-                     else f"{'-':11} {'':>6} {'':>8}")
-            rr = (f"{a.median() / b.median():7.3f} {a.median(True) / b.median():7.3f}"
-                  if a and b else f"{'':>7} {'':>7}")
+            right = (f"{o:11} {b.rate():>6} {b.median() * 1e3:8.1f} {b.lenient_median() * 1e3:8.1f}"
+                     if b else f"{'-':11} {'':>6} {'':>8} {'':>8}")
+            rr = (f"{a.median() / b.median():7.3f} {a.median(True) / b.median():7.3f} "
+                  f"{a.median() / b.lenient_median():7.3f}" if a and b else "")
             w(f"{'':28} {left} | {right} | {rr}\n")
             if p == "rrt-connect" and a and b:
                 ratios["rrt-connect"].append((a.median() / b.median(), a.median(True) / b.median(),
-                                              a.median() / (b.median() + om.setup_s)))
+                                              a.median() / (b.median() + om.setup_s),
+                                              a.median() / b.lenient_median()))
         bp = min(pv, key=lambda k: pv[k].median())
         bo = min(ompl, key=lambda k: ompl[k].median())
         a, b = pv[bp], ompl[bo]
+        lo = min(ompl.values(), key=lambda r: r.lenient_median())
         ratios["best"].append((a.median() / b.median(), min(r.median(True) for r in pv.values())
-                               / b.median(), a.median() / (b.median() + om.setup_s)))
+                               / b.median(), a.median() / (b.median() + om.setup_s),
+                               a.median() / lo.lenient_median()))
         w(f"{'':28} best: pathviz {bp} {a.median() * 1e3:.1f} ms vs OMPL {bo} "
           f"{b.median() * 1e3:.1f} ms: ratio {ratios['best'][-1][0]:.3f} with set-up, "
-          f"{ratios['best'][-1][1]:.3f} plan alone; OMPL SimpleSetup.setup() median "
+          f"{ratios['best'][-1][1]:.3f} plan alone, {ratios['best'][-1][3]:.3f} against "
+          f"lenient OMPL; OMPL SimpleSetup.setup() median "
           f"{statistics.median(omsetup) * 1e3:.2f} ms\n\n")
         sys.stdout.flush()
     w("geometric means over the scenes of pathviz median / OMPL median (max over scenes):\n")
@@ -172,7 +185,8 @@ def main() -> None:
         cols = list(zip(*rs, strict=True))
         w(f"  {name:12} with set-up {geomean(list(cols[0])):6.3f} (max {max(cols[0]):.3f})   "
           f"plan alone {geomean(list(cols[1])):6.3f} (max {max(cols[1]):.3f})   "
-          f"both with set-up {geomean(list(cols[2])):6.3f}   ({len(rs)} scenes)\n")
+          f"both with set-up {geomean(list(cols[2])):6.3f}   lenient OMPL "
+          f"{geomean(list(cols[3])):6.3f} (max {max(cols[3]):.3f})   ({len(rs)} scenes)\n")
 
 
 if __name__ == "__main__":

@@ -13,6 +13,8 @@ Everything compiles on first use and is cached on disk.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from pathviz.steering._jit import jit
@@ -196,11 +198,14 @@ def first_hit(poses, cos, sin, begin: int, stop_first: bool, out,
     """Check ``poses[begin:]`` in order; per pose a code as in ``CollisionChecker._hits``.
 
     ``cos``/``sin`` are the headings' cosines and sines (computed by numpy, so the outlines are
-    bit for bit those of :func:`pathviz.geometry.se2.transform_points`). With ``stop_first`` the
+    bit for bit those of :func:`pathviz.geometry.se2.transform_points`); empty arrays ask for
+    each checked pose's own to be computed here, so a motion rejected early pays for the poses
+    it examined only. With ``stop_first`` the
     loop returns at the first pose that is not free (its index and code; UNSURE included);
     otherwise every code goes to ``out`` and the result is (N, FREE). ``(N, FREE)`` means all free.
     """
     n = poses.shape[0]
+    trig = cos.shape[0] > 0
     m = foot.shape[0]
     nd = discs.shape[0] - 1
     xmin, ymin, xmax, ymax = bounds[0], bounds[1], bounds[2], bounds[3]
@@ -212,8 +217,12 @@ def first_hit(poses, cos, sin, begin: int, stop_first: bool, out,
     for i in range(begin, n):
         x = poses[i, 0]
         y = poses[i, 1]
-        c = cos[i]
-        s = sin[i]
+        if trig:
+            c = cos[i]
+            s = sin[i]
+        else:
+            c = math.cos(poses[i, 2])
+            s = math.sin(poses[i, 2])
         code = FREE
         near = (x - xmin < rho) or (xmax - x < rho) or (y - ymin < rho) or (ymax - y < rho)
         band = False

@@ -46,6 +46,7 @@ BOUNDS = -1  # obstacle index reported when a footprint leaves the bounds
 _SOME = -3  # certainly collides (decided by the grid); the obstacle is found on demand
 _FREE = -2
 _UNSURE = -4  # from the compiled kernel: decide this pose with shapely
+_NO_TRIG = np.zeros(0)
 
 _OFF = ("0", "false", "no", "off")
 COMPILED = os.environ.get("PATHVIZ_COMPILED", "1").strip().lower() not in _OFF
@@ -124,6 +125,12 @@ class CollisionChecker:
     def obstacles(self) -> list[NDArray[np.float64]]:
         """Each obstacle's (k, 2) vertices."""
         return self.setup.obstacles
+
+    @property
+    def kernel(self) -> tuple[Any, ...] | None:
+        """The compiled kernel's arguments after the poses (``first_hit``'s ``out`` onwards),
+        or None when batches do not go through it."""
+        return None if self._kargs is None else (self._no_out, *self._kargs)
 
     @property
     def compiled(self) -> bool:
@@ -219,8 +226,9 @@ class CollisionChecker:
 
         The compiled kernel stops at that pose, and ``checks`` counts the poses it examined.
         """
-        poses = np.atleast_2d(poses)
-        if self._kargs is not None and poses.ndim == 2 and poses.shape[1] >= 3:
+        if poses.ndim != 2:
+            poses = np.atleast_2d(poses)
+        if self._kargs is not None and poses.shape[1] >= 3:
             return self._first_compiled(np.ascontiguousarray(poses, dtype=np.float64))
         hits = self._hits(poses)
         bad = np.flatnonzero(hits != -2)
@@ -237,10 +245,12 @@ class CollisionChecker:
 
         assert self._kargs is not None
         n = poses.shape[0]
-        cos, sin = np.cos(poses[:, 2]), np.sin(poses[:, 2])
         begin = 0
         while True:
-            i, code = first_hit(poses, cos, sin, begin, True, self._no_out, *self._kargs)
+            # no cosines given: the kernel takes each checked pose's own, and a motion that
+            # collides early costs only the poses before the hit
+            i, code = first_hit(poses, _NO_TRIG, _NO_TRIG, begin, True, self._no_out,
+                                *self._kargs)
             if code != _UNSURE:
                 break
             code = int(self._shapely_hits(poses[i : i + 1], count=False)[0])

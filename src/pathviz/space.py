@@ -7,6 +7,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from pathviz._collide import FREE, UNSURE
+from pathviz._motion import UNCHECKED
 from pathviz.collision import Collision, CollisionChecker
 from pathviz.models.base import RobotModel
 from pathviz.steering.base import LocalPath
@@ -47,6 +49,7 @@ class PlanningSpace:
         # Dubins and Reeds-Shepp cars on the compiled checker: steer, cut and sample in one call.
         self._step = (step_for(model, resolution)
                       if self._beyond is None and checker.compiled else None)
+        self._kernel = checker.kernel
 
     @property
     def checks(self) -> int:
@@ -126,9 +129,26 @@ class PlanningSpace:
         The pose the cut path ends in (or, for a goal tree, starts from) is checked, the other
         end is the tree's node. Same answer as steer, prefix or suffix, then check_motion.
         With ``whole`` (a tree joining another) only a path within ``limit`` is checked, by
-        ``check_motion(path)``; a longer one comes back unchecked.
+        ``check_motion(path)``; a longer one comes back unchecked (not reached, and its path
+        not to be used).
         """
-        got: Any = UNDECIDED if self._step is None else self._step(a, b, limit, keep_start)
+        first = 1 if keep_start or whole else 0
+        if self._step is not None and self._kernel is not None:  # steer and check in one call
+            fused = self._step.checked(a, b, limit, keep_start, first, whole, self._kernel)
+            if fused is not None and fused is not UNDECIDED:
+                (path, reached, poses), index, code = fused
+                if code == UNCHECKED:  # a join that does not reach
+                    return path, False, None
+                self.last_motion = poses
+                if code != UNSURE:
+                    self.checker.checks += min(index + 1, len(poses) - 1)
+                    return path, reached, (None if code == FREE
+                                           else Collision(index + first, code))
+                todo = poses[first : len(poses) - 1 + first]
+                return path, reached, self._first_hit(poses, todo, first)
+            got: Any = fused
+        else:
+            got = UNDECIDED if self._step is None else self._step(a, b, limit, keep_start)
         if got is UNDECIDED:
             path = self.model.steer(a, b)
             if path is None:
@@ -145,7 +165,6 @@ class PlanningSpace:
         if whole and not reached:
             return path, False, None
         self.last_motion = poses
-        first = 1 if keep_start or whole else 0
         return path, reached, self._first_hit(poses, poses[first : len(poses) - 1 + first], first)
 
     def _first_hit(self, poses: NDArray[np.float64], todo: NDArray[np.float64],

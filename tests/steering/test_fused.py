@@ -80,18 +80,21 @@ inside = st.tuples(st.floats(0.5, 19.5), st.floats(0.5, 19.5), heading).map(np.a
 
 @settings(max_examples=60, deadline=None)
 @given(st.sampled_from(["dubins", "reeds_shepp"]), st.lists(corner, min_size=1, max_size=6),
-       st.lists(st.tuples(inside, inside, st.floats(0.3, 30.0), st.booleans()), min_size=1,
-                max_size=8))
+       st.lists(st.tuples(inside, inside, st.floats(0.3, 30.0), st.booleans(), st.booleans()),
+                min_size=1, max_size=8))
 def test_the_first_collision_is_the_same(model, boxes, motions):
+    """Steered, sampled and checked in one compiled call (pathviz._motion), or in Python."""
     fused, plain = spaces(model, boxes)
-    for a, b, limit, keep_start in motions:
-        got = fused.extend_motion(a, b, limit, keep_start)
-        want = plain.extend_motion(a, b, limit, keep_start)
+    for a, b, limit, keep_start, whole in motions:
+        got = fused.extend_motion(a, b, limit, keep_start, whole)
+        want = plain.extend_motion(a, b, limit, keep_start, whole)
         assert (got is None) == (want is None)
         if got is None:
             continue
-        same_path(got[0], want[0])
         assert got[1:] == want[1:]            # reached, and the collision (index, obstacle)
+        if whole and not got[1]:
+            continue  # a join out of reach: unchecked, and its path is not used
+        same_path(got[0], want[0])
         assert np.array_equal(fused.last_motion, plain.last_motion)
         assert fused.checks == plain.checks
 

@@ -60,10 +60,30 @@ class CarStep:
                  keep_start: bool) -> Step | None | Any:
         """The path from ``a`` to ``b`` (None where steering gives none), cut to its first
         ``limit`` of cost (``keep_start``) or its last; whether it was not cut; its samples."""
-        status, code, v_pos, reached, segs, _, start, end, starts, poses = car_motion(
+        got = car_motion(self.model, np.ascontiguousarray(a[:3], dtype=np.float64),
+                         np.ascontiguousarray(b[:3], dtype=np.float64), self.r, float(limit),
+                         keep_start, self.resolution, self.rho)
+        return self.step(*got)
+
+    def checked(self, a: NDArray[np.float64], b: NDArray[np.float64], limit: float,
+                keep_start: bool, first: int, whole: bool, kernel: tuple[Any, ...]
+                ) -> tuple[Step, int, int] | None | Any:
+        """:meth:`__call__` and the collision kernel's first hit on the poses to check, in one
+        compiled call (:func:`pathviz._motion.step_first_hit`; ``kernel`` is the checker's
+        arguments): the step, the hit's index (from ``first``) and code."""
+        from pathviz._motion import step_first_hit
+
+        *got, index, code = step_first_hit(
             self.model, np.ascontiguousarray(a[:3], dtype=np.float64),
             np.ascontiguousarray(b[:3], dtype=np.float64), self.r, float(limit), keep_start,
-            self.resolution, self.rho)
+            self.resolution, self.rho, first, whole, *kernel)
+        step = self.step(*got)
+        return step if step is None or step is UNDECIDED else (step, int(index), int(code))
+
+    def step(self, status: int, code: int, v_pos: bool, reached: bool, segs: NDArray[np.float64],
+             _k: int, start: NDArray[np.float64], end: NDArray[np.float64],
+             starts: NDArray[np.float64], poses: NDArray[np.float64]) -> Step | None | Any:
+        """The step :func:`car_motion`'s answer describes."""
         if status == UNSURE:
             return UNDECIDED
         if status == NO_PATH:
