@@ -23,6 +23,7 @@ from ompl import geometric as og
 from ompl import util as ou
 from shapely.geometry import Polygon
 
+from pathviz.geometry.se2 import circumscribed_radius
 from pathviz.run import setup
 from pathviz.scenario import Scenario
 
@@ -39,12 +40,18 @@ RECHECK_RESOLUTION = 0.05
 class OmplScene:
     """One scenario as an OMPL problem: state space, validity checker, start and goal."""
 
-    def __init__(self, sc: Scenario) -> None:
+    def __init__(self, sc: Scenario, same_cost: bool = False) -> None:
+        """``same_cost``: for the holonomic robot, weigh rotation in OMPL's SE(2) distance as
+        pathviz's cost does (by the robot's circumscribed radius, metres per radian; OMPL's
+        default is 0.5), so that optimising planners on both sides minimise the same cost."""
         self.scenario = sc
         t0 = time.perf_counter()
         robot = sc.robot
         if robot.model == "holonomic":
             self.space = ob.SE2StateSpace()
+            if same_cost:
+                self.space.setSubspaceWeight(1, float(circumscribed_radius(
+                    np.asarray(robot.footprint, dtype=float))))
         elif robot.model == "dubins":
             self.space = ob.DubinsStateSpace(robot.turning_radius)
         elif robot.model == "reeds_shepp":

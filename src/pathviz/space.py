@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import numpy as np
@@ -190,6 +191,42 @@ class PlanningSpace:
             self._next = 0
         self._next += 1
         return self._block[self._next - 1].copy()
+
+    def sample_informed(self, start: NDArray, goal: NDArray, cost: float,
+                        tries: int = 100) -> NDArray[np.float64]:
+        """One pose uniform over those a path from ``start`` to ``goal`` cheaper than ``cost``
+        could pass through, any heading (informed sampling: Gammell, Srinivasa and Barfoot 2014).
+
+        Every model's cost is at least the straight-line distance of the positions, so such a
+        pose lies in the ellipse with foci at the start and goal positions whose distances to
+        them sum to less than ``cost``. Drawn uniformly from the ellipse when it is the smaller
+        region (then kept if inside the bounds), else from the bounds (kept if inside the
+        ellipse); after ``tries`` misses, or without a finite cost, uniform as :meth:`sample`.
+        """
+        sx, sy, gx, gy = float(start[0]), float(start[1]), float(goal[0]), float(goal[1])
+        focal = math.hypot(gx - sx, gy - sy)
+        q = self.sample()
+        if not math.isfinite(cost) or cost <= focal:
+            return q
+        a = cost / 2
+        b = math.sqrt(a * a - focal * focal / 4)
+        cx, cy = (sx + gx) / 2, (sy + gy) / 2
+        c, s = ((gx - sx) / focal, (gy - sy) / focal) if focal > 0 else (1.0, 0.0)
+        xmin, ymin, xmax, ymax = (float(v) for v in self.bounds)
+        from_ellipse = math.pi * a * b < (xmax - xmin) * (ymax - ymin)
+        for _ in range(tries):
+            if from_ellipse:
+                r, t = math.sqrt(self.rng.random()), self.rng.uniform(-math.pi, math.pi)
+                ex, ey = a * r * math.cos(t), b * r * math.sin(t)
+                x, y = cx + c * ex - s * ey, cy + s * ex + c * ey
+                if xmin <= x <= xmax and ymin <= y <= ymax:
+                    q[0], q[1] = x, y
+                    return q
+            else:
+                if math.hypot(q[0] - sx, q[1] - sy) + math.hypot(q[0] - gx, q[1] - gy) < cost:
+                    return q
+                q = self.sample()
+        return self.sample()
 
     def sample_free(self, n: int, max_tries: int = 50) -> NDArray[np.float64]:
         """Up to ``n`` collision-free poses (fewer only if the free space is tiny)."""

@@ -11,7 +11,7 @@ import pytest
 
 from helpers import box, example_as, scene
 from pathcheck import Robot, edge_problems, path_problems
-from pathviz.events import CostImproved, NodeAdded, Rewired, SolutionFound, Status
+from pathviz.events import CostImproved, NodeAdded, Rewired, SampleDrawn, SolutionFound, Status
 from pathviz.run import collect, plan, run_setup, setup
 
 
@@ -136,3 +136,52 @@ def test_the_svg_draws_the_tree_as_it_ends() -> None:
     assert render_svg(sc, events, fp) == render_svg(sc, settled, fp)
     assert render_svg(sc, events, fp) != render_svg(sc, [e for e in events
                                                          if not isinstance(e, Rewired)], fp)
+
+
+@pytest.mark.parametrize("model", ["holonomic", "reeds_shepp"])
+def test_after_the_first_path_samples_come_from_the_informed_ellipse(model: str) -> None:
+    """Once a path of cost c is known, every sample lies where a cheaper path could pass: its
+    straight-line distances to start and goal sum to less than c (and it is in the bounds)."""
+    sc = example_as("open_holonomic", model)
+    start, goal = np.array(sc.start), np.array(sc.goal)
+    xmin, ymin, xmax, ymax = sc.bounds
+    for informed in (True, False):
+        _, events = run(sc, seed=1, informed=informed, improve_iterations=600)
+        best, outside, after = math.inf, 0, 0
+        for e in events:
+            if isinstance(e, CostImproved):
+                best = min(best, e.cost)
+            elif isinstance(e, SampleDrawn) and math.isfinite(best):
+                x, y = e.pose[:2]
+                assert xmin <= x <= xmax and ymin <= y <= ymax
+                after += 1
+                outside += math.hypot(x - start[0], y - start[1]) + math.hypot(
+                    x - goal[0], y - goal[1]) >= best
+        assert after > 300
+        # uniform samples fall outside the ellipse often; informed ones never
+        assert (outside == 0) if informed else (outside > after / 10), (informed, outside, after)
+
+
+def test_informed_samples_are_uniform_over_ellipse_and_bounds() -> None:
+    """Both ways of drawing (from the ellipse, or from the bounds when the ellipse is larger)
+    give poses inside both, spread evenly: as many on each side of the ellipse's axes."""
+    sc = example_as("open_holonomic", "holonomic")
+    space = setup(sc, "rrt-star", {}, 0).space
+    xmin, ymin, xmax, ymax = space.bounds
+    start = np.array([xmin + 10.0, (ymin + ymax) / 2, 0.0])
+    goal = np.array([xmin + 14.0, (ymin + ymax) / 2, 0.0])
+    for cost in (6.0, 4.0 * (xmax - xmin)):  # an ellipse inside the bounds; one far larger
+        q = np.array([space.sample_informed(start, goal, cost) for _ in range(4000)])
+        assert np.all((q[:, 0] >= xmin) & (q[:, 0] <= xmax) & (q[:, 1] >= ymin) & (q[:, 1] <= ymax))
+        sums = np.hypot(*(q[:, :2] - start[:2]).T) + np.hypot(*(q[:, :2] - goal[:2]).T)
+        assert np.all(sums < cost)
+        assert np.all((q[:, 2] >= -np.pi) & (q[:, 2] <= np.pi))
+        if cost == 6.0:
+            centre = (start + goal) / 2
+            for axis in (0, 1):
+                share = np.mean(q[:, axis] > centre[axis])
+                assert 0.45 < share < 0.55
+            # uniform in area: a quarter of the points within half the semi-axes' ellipse
+            a, b = cost / 2, math.sqrt(9 - 4)
+            inner = ((q[:, 0] - centre[0]) / a) ** 2 + ((q[:, 1] - centre[1]) / b) ** 2 < 0.25
+            assert 0.21 < inner.mean() < 0.29

@@ -13,6 +13,10 @@ With k(n) above e (1 + 1/d) the cost of the best path converges to the optimum a
 (asymptotic optimality; d is the dimension of the configuration space). The planner is *anytime*:
 it keeps improving after the first path and reports every improvement (:class:`CostImproved`),
 until the budget ends or ``improve_iterations`` iterations have passed since the first path.
+After the first path of cost c the samples come from the ellipse of positions whose straight-line
+distances to the start and goal sum to less than c (``informed``; Gammell, Srinivasa and Barfoot,
+"Informed RRT*", IROS 2014): every model's cost is at least that distance, so no cheaper path
+passes anywhere else.
 Costs are the robot model's own: the length for cars, length plus weighted turning for the
 holonomic robot. Edges only run from parent to child, so Dubins cars are handled correctly.
 """
@@ -58,8 +62,12 @@ class RRTStar(Planner):
         "RRT-Connect finds a feasible path sooner. Parameters: range (the longest motion added "
         "in one step), goal_bias (how often it steers to the goal), rewire_factor (more "
         "neighbours: better paths per node, more collision checks), improve_iterations (how "
-        "long it polishes the path; 0 stops at the first). Costs are the robot model's: the "
-        "length for cars, the length plus weighted turning for holonomic and diff-drive robots.")
+        "long it polishes the path; 0 stops at the first), informed (after the first path of "
+        "cost c, draw samples only from the ellipse of positions whose straight-line distances "
+        "to the start and the goal add up to less than c: no cheaper path can pass elsewhere, "
+        "so the tree grows where it can still improve; Gammell et al. 2014). Costs are the "
+        "robot model's: the length for cars, the length plus weighted turning for holonomic "
+        "and diff-drive robots.")
     params = (RANGE,
               Param("goal_bias", float, 0.05, 0.0, 1.0,
                     "Probability of extending towards the goal instead of a sample"),
@@ -68,6 +76,9 @@ class RRTStar(Planner):
               Param("improve_iterations", int, 1000, 0, 2_000_000,
                     "After the first path, keep improving it for this many iterations "
                     "(0: stop at the first path)"),
+              Param("informed", bool, True, None, None,
+                    "After the first path, sample only where a cheaper path could pass (the "
+                    "ellipse about the start and goal)"),
               *COMMON_PARAMS)
 
     def solve(self, space: PlanningSpace, problem: Problem, term: Termination) -> Solve:
@@ -88,7 +99,8 @@ class RRTStar(Planner):
                 break
             self.iterations += 1
             to_goal = space.rng.random() < self.p["goal_bias"]
-            q = goal if to_goal else space.sample()
+            q = (goal if to_goal else space.sample_informed(problem.start, goal, best)
+                 if self.p["informed"] and best_end is not None else space.sample())
             if not to_goal:
                 yield SampleDrawn(self.iterations, q)
             new = yield from self.grow(space, q, k_rrt)

@@ -47,8 +47,11 @@ PLANNER_TEXTS: dict[str, str] = {
     "feasible path sooner. Parameters: range (the longest motion added in one step), "
     "goal_bias (how often it steers to the goal), rewire_factor (more neighbours: better "
     "paths per node, more collision checks), improve_iterations (how long it polishes the "
-    "path; 0 stops at the first). Costs are the robot model's: the length for cars, the "
-    "length plus weighted turning for holonomic and diff-drive robots.":
+    "path; 0 stops at the first), informed (after the first path of cost c, draw samples only "
+    "from the ellipse of positions whose straight-line distances to the start and the goal add "
+    "up to less than c: no cheaper path can pass elsewhere, so the tree grows where it can "
+    "still improve; Gammell et al. 2014). Costs are the robot model's: the length for cars, "
+    "the length plus weighted turning for holonomic and diff-drive robots.":
         "RRT* pěstuje jeden strom ze startu jako RRT, ale každý nový uzel se podívá na svých "
         "k(n) nejbližších uzlů, k(n) = rewire_factor * e(1 + 1/d) * log n pro n uzlů v "
         "d-rozměrném konfiguračním prostoru, a za rodiče si vezme ten, přes který se k němu "
@@ -62,7 +65,11 @@ PLANNER_TEXTS: dict[str, str] = {
         " do první cesty; proveditelnou cestu najde dřív RRT-Connect. Parametry: range "
         "(nejdelší pohyb přidaný jedním krokem), goal_bias (jak často strom míří k cíli), "
         "rewire_factor (víc sousedů: lepší cesty na uzel, víc kontrol kolizí), "
-        "improve_iterations (jak dlouho se cesta vylepšuje; 0 skončí u první). Ceny počítá "
+        "improve_iterations (jak dlouho se cesta vylepšuje; 0 skončí u první), informed (po "
+        "první cestě ceny c bere vzorky jen z elipsy poloh, jejichž vzdálenosti vzdušnou čarou "
+        "od startu a od cíle dají dohromady méně než c: jinudy levnější cesta vést nemůže, a "
+        "strom tak roste jen tam, kde se cesta ještě může zlepšit; Gammell a kol. 2014). Ceny "
+        "počítá "
         "model robota: u aut délka, u holonomního robota a diferenciálního podvozku délka plus "
         "vážené otáčení.",
     "PRM* builds a roadmap as PRM does (random free poses, each joined by free local paths to"
@@ -176,6 +183,10 @@ PLANNER_TEXTS: dict[str, str] = {
         "Kolik sousedů se spojí: tolikrát e(1 + 1/d) log n (1 je mez z teorie)",
     "After the first path, add this many more samples to improve it (0: stop at the first path)":
         "Po první cestě přidat ještě tolik vzorků, aby se zlepšila (0: skončit u první cesty)",
+    "After the first path, sample only where a cheaper path could pass (the ellipse about the "
+    "start and goal)":
+        "Po první cestě brát vzorky jen tam, kudy může vést levnější cesta (elipsa kolem startu "
+        "a cíle)",
     "After the first path, keep improving it for this many iterations (0: stop at the first path)":
         "Po nalezení první cesty ji zlepšovat ještě tolik iterací (0: skončit u první cesty)",
     "First flood-fill the free space of the robot's inscribed disc: a start or goal walled off "
@@ -190,7 +201,8 @@ PARAM_LABELS: dict[str, str] = {
     "resolution": "Rozlišení", "shortcut": "Zkracování cesty", "range": "Dosah kroku",
     "goal_bias": "Tah k cíli", "density_radius": "Poloměr hustoty", "bidirectional": "Obousměrně",
     "flood_fill": "Test uzavřenosti", "rewire_factor": "Činitel přepojení",
-    "improve_iterations": "Iterace zlepšování", "cell_size": "Velikost buňky",
+    "improve_iterations": "Iterace zlepšování", "informed": "Informované vzorkování",
+    "cell_size": "Velikost buňky",
     "border_fraction": "Podíl hranice", "min_valid_path_fraction": "Nejmenší volný podíl",
     "heading_bins": "Buňky natočení", "step": "Délka kroku", "steering_values": "Hodnoty řízení",
     "reverse_penalty": "Cena couvání", "switch_penalty": "Cena změny směru",
