@@ -4,13 +4,16 @@ Karaman and Frazzoli, "Sampling-based algorithms for optimal motion planning", I
 (Algorithm 6, the k-nearest variant). Each new node ``x`` joins the tree as in RRT (the motion from
 the nearest node must be free), then:
 
-- *choose parent*: among the k(n) = ``rewire_factor`` * e (1 + 1/d) log n nearest nodes, ``x``
-  takes the one through which it is reached most cheaply by a free motion;
+- *choose parent*: among the k(n) = ``rewire_factor`` * 2^(d + 1) e (1 + 1/d) log n nearest
+  nodes, ``x`` takes the one through which it is reached most cheaply by a free motion;
 - *rewire*: each of those neighbours that would be reached more cheaply through ``x`` gets ``x``
   as its parent, and its whole subtree becomes cheaper by the same amount.
 
-With k(n) above e (1 + 1/d) the cost of the best path converges to the optimum as the tree grows
-(asymptotic optimality; d is the dimension of the configuration space). The planner is *anytime*:
+With k(n) above 2^(d + 1) e (1 + 1/d) log n the cost of the best path converges to the optimum
+as the tree grows (asymptotic optimality; d is the dimension of the configuration space). That is
+the k-nearest constant of Karaman and Frazzoli's proof as OMPL's RRTstar uses it; the smaller
+e (1 + 1/d), PRM*'s, gives a tree whose parents are too near to straighten a path: on
+open_holonomic at 3000 nodes its raw path cost 3 % more. The planner is *anytime*:
 it keeps improving after the first path and reports every improvement (:class:`CostImproved`),
 until the budget ends or ``improve_iterations`` iterations have passed since the first path.
 After the first path of cost c the samples come from the ellipse of positions whose straight-line
@@ -50,7 +53,7 @@ class RRTStar(Planner):
                "neighbours through it: the path keeps getting shorter (asymptotically optimal).")
     description = (
         "RRT* grows one tree from the start as RRT does, but each new node looks at its k(n) "
-        "nearest nodes, k(n) = rewire_factor * e(1 + 1/d) * log n for n nodes in a "
+        "nearest nodes, k(n) = rewire_factor * 2^(d+1) e(1 + 1/d) * log n for n nodes in a "
         "d-dimensional configuration space, and takes as its parent the one through which a free "
         "motion reaches it most cheaply (choose parent). Then each of those neighbours that "
         "would be cheaper through the new node is rewired to it: its old edge is replaced and "
@@ -72,7 +75,8 @@ class RRTStar(Planner):
               Param("goal_bias", float, 0.05, 0.0, 1.0,
                     "Probability of extending towards the goal instead of a sample"),
               Param("rewire_factor", float, 1.1, 1.0, 10.0,
-                    "Neighbours considered: this times e(1 + 1/d) log n (1 is the theory's bound)"),
+                    "Neighbours considered: this times 2^(d+1) e(1 + 1/d) log n (1 is the "
+                    "theory's bound)"),
               Param("improve_iterations", int, 1000, 0, 2_000_000,
                     "After the first path, keep improving it for this many iterations "
                     "(0: stop at the first path)"),
@@ -83,7 +87,7 @@ class RRTStar(Planner):
 
     def solve(self, space: PlanningSpace, problem: Problem, term: Termination) -> Solve:
         self.tree = tree = tree_for(space, problem.start, TreeId.START)
-        self.cost = [0.0]
+        self.cost = np.zeros(1024)  # cost-to-come of each node (grown as the tree grows)
         self.children: list[list[int]] = [[]]
         self.nodes = 1
         yield add_root(tree)
@@ -91,14 +95,17 @@ class RRTStar(Planner):
         ends: list[tuple[int, LocalPath | None]] = []  # node, its free motion to the goal
         best = math.inf
         best_end: tuple[int, LocalPath | None] | None = None
-        k_rrt = self.p["rewire_factor"] * math.e * (1.0 + 1.0 / space.model.dim)
+        d = space.model.dim
+        k_rrt = self.p["rewire_factor"] * 2 ** (d + 1) * math.e * (1.0 + 1.0 / d)
         first = None
         while self.stop_reason(term) is None:
             if first is not None and self.iterations - first >= self.p["improve_iterations"]:
                 self.stop = f"improved for {self.p['improve_iterations']} iterations"
                 break
             self.iterations += 1
-            to_goal = space.rng.random() < self.p["goal_bias"]
+            # Towards the goal only until it is reached: afterwards a goal sample would add the
+            # goal's pose again (OMPL's RRTstar stops goal biasing there too).
+            to_goal = best_end is None and space.rng.random() < self.p["goal_bias"]
             q = (goal if to_goal else space.sample_informed(problem.start, goal, best)
                  if self.p["informed"] and best_end is not None else space.sample())
             if not to_goal:
@@ -116,7 +123,7 @@ class RRTStar(Planner):
                     ends.append((new, to))
             improved = False
             for end in ends:
-                cost = self.cost[end[0]] + (end[1].cost if end[1] is not None else 0.0)
+                cost = float(self.cost[end[0]]) + (end[1].cost if end[1] is not None else 0.0)
                 if cost < best - _EPS:
                     best, best_end, improved = cost, end, True
             if improved and best_end is not None:
@@ -147,17 +154,19 @@ class RRTStar(Planner):
         k = min(len(tree), math.ceil(k_rrt * math.log(len(tree) + 1)))
         ids, into = tree.nn.k_nearest(pose, k)  # costs from each neighbour to the new pose
         parent, edge = near, path
-        via = sorted(zip((self.cost[i] + d for i, d in zip(ids, into, strict=True)),
-                         ids.tolist(), strict=True))
-        for total, i in via:
-            if total >= self.cost[near] + path.cost - _EPS:
-                break
+        # the neighbours that would reach the new pose more cheaply than ``near``, cheapest first
+        totals = self.cost[ids] + into
+        cheaper = np.flatnonzero(totals < self.cost[near] + path.cost - _EPS)
+        for j in cheaper[np.lexsort((ids[cheaper], totals[cheaper]))]:
+            i = int(ids[j])
             cand = space.steer(tree.pose(i), pose)
             if cand is not None and space.check_motion(cand) is None:
                 parent, edge = i, cand
                 break
         new = tree.add(pose, parent, edge)
-        self.cost.append(self.cost[parent] + edge.cost)
+        if new == len(self.cost):
+            self.cost = np.concatenate((self.cost, np.zeros(len(self.cost))))
+        self.cost[new] = self.cost[parent] + edge.cost
         self.children.append([])
         self.children[parent].append(new)
         self.nodes += 1
@@ -170,9 +179,12 @@ class RRTStar(Planner):
                ) -> Generator[Event, None, None]:
         """Give each of ``ids`` the parent ``new`` where that makes it cheaper."""
         pose = tree.pose(new)
-        out = space.distance(pose, tree.nn.active[ids])  # costs from the new pose to each
-        for i, d in zip(ids, out.tolist(), strict=True):
-            if self.cost[new] + d >= self.cost[i] - _EPS or i == tree.parents[new]:
+        idx = np.asarray(ids, dtype=np.int64)
+        out = space.distance(pose, tree.nn.active[idx])  # costs from the new pose to each
+        for j in np.flatnonzero(self.cost[new] + out < self.cost[idx] - _EPS):
+            i = int(idx[j])
+            # the cost of ``i`` may have fallen since (a rewiring above lowered its subtree)
+            if self.cost[new] + out[j] >= self.cost[i] - _EPS or i == tree.parents[new]:
                 continue
             cand = space.steer(pose, tree.pose(i))
             if cand is None or space.check_motion(cand) is not None:

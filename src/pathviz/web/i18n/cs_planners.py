@@ -34,26 +34,26 @@ PLANNER_TEXTS: dict[str, str] = {
         "Pěstuje strom nad mřížkou buněk v poloze robota a dává přednost málo prozkoumaným buňkám "
         "na hranici: hodí se do úzkých, klikatých chodeb.",
     # planner descriptions (`pathviz planners`, /api/planners)
-    "RRT* grows one tree from the start as RRT does, but each new node looks at its k(n) "
-    "nearest nodes, k(n) = rewire_factor * e(1 + 1/d) * log n for n nodes in a d-dimensional "
-    "configuration space, and takes as its parent the one through which a free motion reaches"
-    " it most cheaply (choose parent). Then each of those neighbours that would be cheaper "
-    "through the new node is rewired to it: its old edge is replaced and its whole subtree "
-    "gets cheaper. With rewire_factor at least 1 the best path's cost converges to the "
-    "optimum as the tree grows (asymptotic optimality, Karaman and Frazzoli 2011). It is an "
-    "anytime planner: it reports every cheaper path ('improved') and keeps improving for "
-    "improve_iterations iterations after the first path, or until the budget ends. Use it "
-    "when the path's quality matters more than the time to a first path; RRT-Connect finds a "
-    "feasible path sooner. Parameters: range (the longest motion added in one step), "
-    "goal_bias (how often it steers to the goal), rewire_factor (more neighbours: better "
-    "paths per node, more collision checks), improve_iterations (how long it polishes the "
-    "path; 0 stops at the first), informed (after the first path of cost c, draw samples only "
-    "from the ellipse of positions whose straight-line distances to the start and the goal add "
-    "up to less than c: no cheaper path can pass elsewhere, so the tree grows where it can "
-    "still improve; Gammell et al. 2014). Costs are the robot model's: the length for cars, "
-    "the length plus weighted turning for holonomic and diff-drive robots.":
+    "RRT* grows one tree from the start as RRT does, but each new node looks at its k(n) nearest "
+    "nodes, k(n) = rewire_factor * 2^(d+1) e(1 + 1/d) * log n for n nodes in a d-dimensional "
+    "configuration space, and takes as its parent the one through which a free motion reaches it "
+    "most cheaply (choose parent). Then each of those neighbours that would be cheaper through "
+    "the new node is rewired to it: its old edge is replaced and its whole subtree gets cheaper. "
+    "With rewire_factor at least 1 the best path's cost converges to the optimum as the tree "
+    "grows (asymptotic optimality, Karaman and Frazzoli 2011). It is an anytime planner: it "
+    "reports every cheaper path ('improved') and keeps improving for improve_iterations "
+    "iterations after the first path, or until the budget ends. Use it when the path's quality "
+    "matters more than the time to a first path; RRT-Connect finds a feasible path sooner. "
+    "Parameters: range (the longest motion added in one step), goal_bias (how often it steers to "
+    "the goal), rewire_factor (more neighbours: better paths per node, more collision checks), "
+    "improve_iterations (how long it polishes the path; 0 stops at the first), informed (after "
+    "the first path of cost c, draw samples only from the ellipse of positions whose "
+    "straight-line distances to the start and the goal add up to less than c: no cheaper path can "
+    "pass elsewhere, so the tree grows where it can still improve; Gammell et al. 2014). Costs "
+    "are the robot model's: the length for cars, the length plus weighted turning for holonomic "
+    "and diff-drive robots.":
         "RRT* pěstuje jeden strom ze startu jako RRT, ale každý nový uzel se podívá na svých "
-        "k(n) nejbližších uzlů, k(n) = rewire_factor * e(1 + 1/d) * log n pro n uzlů v "
+        "k(n) nejbližších uzlů, k(n) = rewire_factor * 2^(d+1) e(1 + 1/d) * log n pro n uzlů v "
         "d-rozměrném konfiguračním prostoru, a za rodiče si vezme ten, přes který se k němu "
         "volným pohybem dostane nejlevněji (volba rodiče). Potom každého z těchto sousedů, "
         "který by přes nový uzel byl levnější, na nový uzel přepojí: jeho stará hrana se "
@@ -177,8 +177,8 @@ PLANNER_TEXTS: dict[str, str] = {
         "Přirážka za každou změnu směru jízdy mezi vpřed a vzad",
     "Try the exact Dubins or Reeds-Shepp path to the goal every this many expansions":
         "Zkusit přesnou Dubinsovu nebo Reeds-Sheppovu cestu do cíle vždy po tolika rozšířeních",
-    "Neighbours considered: this times e(1 + 1/d) log n (1 is the theory's bound)":
-        "Kolik sousedů se zvažuje: tolikrát e(1 + 1/d) log n (1 je mez z teorie)",
+    "Neighbours considered: this times 2^(d+1) e(1 + 1/d) log n (1 is the theory's bound)":
+        "Kolik sousedů se zvažuje: tolikrát 2^(d+1) e(1 + 1/d) log n (1 je mez z teorie)",
     "Neighbours joined: this times e(1 + 1/d) log n (1 is the theory's bound)":
         "Kolik sousedů se spojí: tolikrát e(1 + 1/d) log n (1 je mez z teorie)",
     "After the first path, add this many more samples to improve it (0: stop at the first path)":
