@@ -121,6 +121,13 @@ class PlanningSpace:
             return hit or Collision(end, JACKKNIFE)
         return self._first_hit(poses, todo, first)
 
+    def steer_checked(self, a: NDArray, b: NDArray) -> tuple[LocalPath, Collision | None] | None:
+        """The local path from ``a`` to ``b`` and its first collision (None when it is free), or
+        None when steering gives no path: ``steer`` then ``check_motion``, in one compiled call
+        for the cars."""
+        step = self.extend_motion(a, b, math.inf, True, whole=True)
+        return None if step is None else (step[0], step[2])
+
     def extend_motion(self, a: NDArray, b: NDArray, limit: float, keep_start: bool,
                       whole: bool = False) -> tuple[LocalPath, bool, Collision | None] | None:
         """A tree's step: the local path from ``a`` to ``b`` cut to its first ``limit`` of cost
@@ -228,12 +235,17 @@ class PlanningSpace:
                 q = self.sample()
         return self.sample()
 
-    def sample_free(self, n: int, max_tries: int = 50) -> NDArray[np.float64]:
-        """Up to ``n`` collision-free poses (fewer only if the free space is tiny)."""
+    def sample_free(self, n: int, max_tries: int = 50,
+                    informed: tuple[NDArray, NDArray, float] | None = None
+                    ) -> NDArray[np.float64]:
+        """Up to ``n`` collision-free poses (fewer only if the free space is tiny); with
+        ``informed`` (start, goal, cost), poses as :meth:`sample_informed` draws them."""
         out: list[NDArray[np.float64]] = []
         have = 0
         for _ in range(max_tries):
-            batch = self.model.sample_uniform(self.rng, self.bounds, max(2 * (n - have), 16))
+            m = max(2 * (n - have), 16)
+            batch = (self.model.sample_uniform(self.rng, self.bounds, m) if informed is None
+                     else np.array([self.sample_informed(*informed) for _ in range(m)]))
             free = batch[self.checker.is_free(batch)]
             out.append(free[: n - have])
             have += len(out[-1])

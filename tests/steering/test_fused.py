@@ -104,7 +104,9 @@ def events(name: str, planner: str, seed: int, fused: bool) -> list[str]:
     if not fused:
         s.space._step = None
     out = collect(run_setup(s), keep=True).events
-    return [json.dumps(e.to_dict()) for e in out if e.type != "finished"]
+    # elapsed_s (of 'improved') is the one field that differs between equal runs
+    return [json.dumps({k: v for k, v in e.to_dict().items() if k != "elapsed_s"})
+            for e in out if e.type != "finished"]
 
 
 @pytest.mark.parametrize(("name", "planner"), [("dead_end_uturn_reeds_shepp", "rrt-connect"),
@@ -112,7 +114,10 @@ def events(name: str, planner: str, seed: int, fused: bool) -> list[str]:
                                                ("narrow_passage_reeds_shepp", "rrt"),
                                                ("dead_end_uturn_dubins", "rrt-connect"),
                                                ("parallel_parking_reeds_shepp", "kpiece"),
-                                               ("open_dubins", "kpiece")])
+                                               ("open_dubins", "kpiece"),
+                                               ("parallel_parking_reeds_shepp", "prm-star"),
+                                               ("dead_end_uturn_dubins", "prm"),
+                                               ("narrow_passage_reeds_shepp", "rrt-star")])
 def test_a_run_streams_the_same_events(name, planner):
     warm_up(["reeds_shepp", "dubins"])
     for seed in range(2):

@@ -111,13 +111,17 @@ class PRM(Planner):
             yield from self._grow(space, term)
 
     # -- phase one: roadmap ------------------------------------------------------------------
-    def _grow(self, space: PlanningSpace, term: Termination) -> Generator[Event, None, None]:
+    def _grow(self, space: PlanningSpace, term: Termination,
+              informed: tuple[NDArray, NDArray, float] | None = None
+              ) -> Generator[Event, None, None]:
+        """Add a batch of free samples (drawn as ``PlanningSpace.sample_free`` draws them with
+        ``informed``) and try their edges."""
         rm = self.roadmap
         assert rm is not None
         first = len(rm)
         # Small batches first, so easy queries end early; then a quarter of the roadmap at a time,
         # so the queries' cost stays proportional to the roadmap's growth.
-        for pose in space.sample_free(max(self.p["samples"], first // 4)):
+        for pose in space.sample_free(max(self.p["samples"], first // 4), informed=informed):
             if self.stop_reason(term) is not None:
                 return
             self.iterations += 1
@@ -148,10 +152,10 @@ class PRM(Planner):
 
     def _try_edge(self, space: PlanningSpace, rm: Roadmap, a: int, b: int
                   ) -> Generator[Event, None, bool]:
-        path = space.steer(rm.nn.poses[a], rm.nn.poses[b])
-        if path is None:
+        got = space.steer_checked(rm.nn.poses[a], rm.nn.poses[b])
+        if got is None:
             return False
-        hit = space.check_motion(path)
+        path, hit = got
         if hit is not None:
             yield _rejection(space, TreeId.ROADMAP, a, b, path, hit)
             return False
@@ -199,8 +203,8 @@ class PRM(Planner):
                 continue
             a, b = (q, rm.nn.poses[j]) if outgoing else (rm.nn.poses[j], q)
             ends = (-1, j) if outgoing else (j, -1)
-            path = space.steer(a, b)
-            hit = None if path is None else space.check_motion(path)
+            got = space.steer_checked(a, b)
+            path, hit = (None, None) if got is None else got
             memo[j] = path if path is not None and hit is None else None
             if report and path is not None:
                 yield (EdgeAdded(tree, *ends, path) if hit is None

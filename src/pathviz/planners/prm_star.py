@@ -7,7 +7,8 @@ configuration space, ``rewire_factor`` >= 1) the shortest path in the roadmap co
 optimum as the roadmap grows, where PRM's fixed k gives no such guarantee. The roadmap is built
 and searched as PRM's (:mod:`pathviz.planners.prm`), directed for cars that cannot reverse, and
 kept for further queries. After the first path the roadmap grows for ``improve_iterations`` more
-samples (or until the budget ends), searched again after each batch.
+samples (or until the budget ends), searched again after each batch; with ``informed`` those
+samples come from where a cheaper path could pass (:meth:`PlanningSpace.sample_informed`).
 """
 
 from __future__ import annotations
@@ -45,13 +46,19 @@ class PRMStar(PRM):
         "kept for further queries. Parameters: samples (poses added before the first search), "
         "rewire_factor (more neighbours: more edges and checks, better paths), "
         "improve_iterations (how long the roadmap keeps growing after the first path; 0 stops "
-        "there), max_edge (the longest local path tried as an edge).")
+        "there), informed (after the first path of cost c, new samples come only from the "
+        "ellipse of positions whose straight-line distances to the start and the goal add up to "
+        "less than c, where a cheaper path could pass; the roadmap then serves other queries "
+        "less evenly), max_edge (the longest local path tried as an edge).")
     params = (PRM.params[0],
               Param("rewire_factor", float, 1.1, 1.0, 10.0,
                     "Neighbours joined: this times e(1 + 1/d) log n (1 is the theory's bound)"),
               Param("improve_iterations", int, 300, 0, 2_000_000,
                     "After the first path, add this many more samples to improve it "
                     "(0: stop at the first path)"),
+              Param("informed", bool, True, None, None,
+                    "After the first path, add samples only where a cheaper path could pass "
+                    "(the ellipse about the start and goal)"),
               *PRM.params[2:])
 
     def neighbours(self) -> int:
@@ -78,4 +85,6 @@ class PRMStar(PRM):
                 return best
             if self.stop_reason(term) is not None:
                 return best
-            yield from self._grow(space, term)
+            informed = ((problem.start, problem.goal, best_cost)
+                        if self.p["informed"] and best is not None else None)
+            yield from self._grow(space, term, informed)

@@ -118,9 +118,9 @@ class RRTStar(Planner):
             if gap <= _EPS:
                 ends.append((new, None))
             elif gap <= self.p["range"]:
-                to = space.steer(pose, goal)
-                if to is not None and space.check_motion(to) is None:
-                    ends.append((new, to))
+                got = space.steer_checked(pose, goal)
+                if got is not None and got[1] is None:
+                    ends.append((new, got[0]))
             improved = False
             for end in ends:
                 cost = float(self.cost[end[0]]) + (end[1].cost if end[1] is not None else 0.0)
@@ -159,9 +159,9 @@ class RRTStar(Planner):
         cheaper = np.flatnonzero(totals < self.cost[near] + path.cost - _EPS)
         for j in cheaper[np.lexsort((ids[cheaper], totals[cheaper]))]:
             i = int(ids[j])
-            cand = space.steer(tree.pose(i), pose)
-            if cand is not None and space.check_motion(cand) is None:
-                parent, edge = i, cand
+            got = space.steer_checked(tree.pose(i), pose)
+            if got is not None and got[1] is None:
+                parent, edge = i, got[0]
                 break
         new = tree.add(pose, parent, edge)
         if new == len(self.cost):
@@ -186,9 +186,10 @@ class RRTStar(Planner):
             # the cost of ``i`` may have fallen since (a rewiring above lowered its subtree)
             if self.cost[new] + out[j] >= self.cost[i] - _EPS or i == tree.parents[new]:
                 continue
-            cand = space.steer(pose, tree.pose(i))
-            if cand is None or space.check_motion(cand) is not None:
+            got = space.steer_checked(pose, tree.pose(i))
+            if got is None or got[1] is not None:
                 continue
+            cand = got[0]
             saved = self.cost[i] - (self.cost[new] + cand.cost)
             if saved <= _EPS:
                 continue

@@ -69,22 +69,23 @@ PLANNER_TEXTS: dict[str, str] = {
         "první cestě ceny c bere vzorky jen z elipsy poloh, jejichž vzdálenosti vzdušnou čarou "
         "od startu a od cíle dají dohromady méně než c: jinudy levnější cesta vést nemůže, a "
         "strom tak roste jen tam, kde se cesta ještě může zlepšit; Gammell a kol. 2014). Ceny "
-        "počítá "
-        "model robota: u aut délka, u holonomního robota a diferenciálního podvozku délka plus "
-        "vážené otáčení.",
-    "PRM* builds a roadmap as PRM does (random free poses, each joined by free local paths to"
-    " its nearest nodes, searched with A*), but the number of neighbours grows with the "
-    "roadmap: k(n) = rewire_factor * e(1 + 1/d) * log n for n nodes in a d-dimensional "
-    "configuration space. PRM's fixed k can miss the best path however many samples are "
-    "added; with k(n) growing like log n the shortest path in the roadmap converges to the "
-    "optimum (Karaman and Frazzoli 2011). After the first path the roadmap keeps growing for "
-    "improve_iterations more samples, searched again after each batch, and every cheaper path"
-    " is reported ('improved'). For cars that cannot reverse the roadmap is directed. Use it "
-    "when many queries share one scene or when the best path matters; the roadmap is kept for"
-    " further queries. Parameters: samples (poses added before the first search), "
-    "rewire_factor (more neighbours: more edges and checks, better paths), improve_iterations"
-    " (how long the roadmap keeps growing after the first path; 0 stops there), max_edge (the"
-    " longest local path tried as an edge).":
+        "počítá model robota: u aut délka, u holonomního robota a diferenciálního podvozku "
+        "délka plus vážené otáčení.",
+    "PRM* builds a roadmap as PRM does (random free poses, each joined by free local paths to its "
+    "nearest nodes, searched with A*), but the number of neighbours grows with the roadmap: k(n) "
+    "= rewire_factor * e(1 + 1/d) * log n for n nodes in a d-dimensional configuration space. "
+    "PRM's fixed k can miss the best path however many samples are added; with k(n) growing like "
+    "log n the shortest path in the roadmap converges to the optimum (Karaman and Frazzoli 2011). "
+    "After the first path the roadmap keeps growing for improve_iterations more samples, searched "
+    "again after each batch, and every cheaper path is reported ('improved'). For cars that "
+    "cannot reverse the roadmap is directed. Use it when many queries share one scene or when the "
+    "best path matters; the roadmap is kept for further queries. Parameters: samples (poses added "
+    "before the first search), rewire_factor (more neighbours: more edges and checks, better "
+    "paths), improve_iterations (how long the roadmap keeps growing after the first path; 0 stops "
+    "there), informed (after the first path of cost c, new samples come only from the ellipse of "
+    "positions whose straight-line distances to the start and the goal add up to less than c, "
+    "where a cheaper path could pass; the roadmap then serves other queries less evenly), "
+    "max_edge (the longest local path tried as an edge).":
         "PRM* staví cestovní mapu jako PRM (náhodné volné konfigurace, každá spojená volnými "
         "lokálními cestami se svými nejbližšími uzly, prohledávaná algoritmem A*), ale počet "
         "sousedů roste s mapou: k(n) = rewire_factor * e(1 + 1/d) * log n pro n uzlů v "
@@ -97,6 +98,9 @@ PLANNER_TEXTS: dict[str, str] = {
         "mapa se uchová pro další dotazy. Parametry: samples (konfigurace přidané před prvním "
         "hledáním), rewire_factor (víc sousedů: víc hran a kontrol, lepší cesty), "
         "improve_iterations (jak dlouho mapa po první cestě ještě roste; 0 skončí u ní), "
+        "informed (po první cestě ceny c přibývají vzorky jen z elipsy poloh, jejichž "
+        "vzdálenosti vzdušnou čarou od startu a od cíle dají dohromady méně než c, tedy tam, "
+        "kudy může vést levnější cesta; jiným dotazům pak mapa slouží méně rovnoměrně), "
         "max_edge (nejdelší lokální cesta zkoušená jako hrana).",
     "KPIECE (Kinodynamic Planning by Interior-Exterior Cell Exploration, Şucan and Kavraki "
     "2008; OMPL's KPIECE1) grows one tree from the start and decides where to grow it with a "
@@ -183,6 +187,10 @@ PLANNER_TEXTS: dict[str, str] = {
         "Kolik sousedů se spojí: tolikrát e(1 + 1/d) log n (1 je mez z teorie)",
     "After the first path, add this many more samples to improve it (0: stop at the first path)":
         "Po první cestě přidat ještě tolik vzorků, aby se zlepšila (0: skončit u první cesty)",
+    "After the first path, add samples only where a cheaper path could pass (the ellipse "
+    "about the start and goal)":
+        "Po první cestě přidávat vzorky jen tam, kudy může vést levnější cesta (elipsa kolem "
+        "startu a cíle)",
     "After the first path, sample only where a cheaper path could pass (the ellipse about the "
     "start and goal)":
         "Po první cestě brát vzorky jen tam, kudy může vést levnější cesta (elipsa kolem startu "
