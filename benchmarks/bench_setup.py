@@ -1,4 +1,5 @@
-"""Set-up time of a run on forests of 25, 100 and 400 polygons: first run and repeated run.
+"""Set-up time of a run on forests of 25, 100 and 400 polygons and on scenes of a few large
+polygons: first run and repeated run.
 
     .venv/bin/python benchmarks/bench_setup.py               # 30 repeats
     .venv/bin/python benchmarks/bench_setup.py --repeats 100
@@ -44,14 +45,19 @@ except ImportError:  # an older tree without the cache
     SETUP_CACHE = forget_setups = None  # type: ignore[assignment]
 
 
-def scenes() -> list[tuple[int, dict[str, Any]]]:
-    """25 polygons in 30 m (made here), 100 in 60 m and 400 in 120 m (benchmarks/scenes)."""
+def scenes() -> list[tuple[str, dict[str, Any]]]:
+    """Forests of 25 polygons in 30 m (made here), 100 in 60 m and 400 in 120 m, and a few large
+    polygons over a large field: the twisting corridor and the bug trap (benchmarks/scenes)."""
     small = scene("forest_25", "", [0, 0, 30, 30], forest(25, 30.0, 25, [(4, 4), (26, 26)]),
                   {"model": "reeds_shepp", "footprint": CAR, "turning_radius": 3.0},
                   [4, 4, 0.785398], [26, 26, 0.785398])
-    out = [(25, small)]
+    out = [("forest 25", small)]
     for n in (100, 400):
-        out.append((n, json.loads((HERE / "scenes" / f"forest_{n}_reeds_shepp.json").read_text())))
+        out.append((f"forest {n}",
+                    json.loads((HERE / "scenes" / f"forest_{n}_reeds_shepp.json").read_text())))
+    for name in ("corridor_dubins", "bug_trap_holonomic"):
+        data = json.loads((HERE / "scenes" / f"{name}.json").read_text())
+        out.append((f"{name.split('_')[0]} ({len(data['obstacles'])})", data))
     return out
 
 
@@ -73,7 +79,7 @@ def cell(ts: list[float] | None) -> str:
     return f"{statistics.median(ts) * 1e3:7.2f} {min(ts) * 1e3:7.2f}"
 
 
-def row(n: int, data: dict[str, Any], repeats: int) -> str:
+def row(label: str, data: dict[str, Any], repeats: int) -> str:
     """One line of the table: parse, first run, cached run and the peer on one scene."""
     def run() -> object:
         return setup(parse_scenario(data), "rrt-connect", seed=0)
@@ -91,7 +97,7 @@ def row(n: int, data: dict[str, Any], repeats: int) -> str:
     ratio = statistics.median(first) / statistics.median(union)
     again = (f"{statistics.median(cached) / statistics.median(union):11.3f}" if cached
              else f"{'-':>11}")
-    return (f"{n:9d} | {cell(parse)} | {cell(first)} | {cell(cached)} | {cell(union)} | "
+    return (f"{label:>13} | {cell(parse)} | {cell(first)} | {cell(cached)} | {cell(union)} | "
             f"{ratio:10.3f} {again}\n")
 
 
@@ -124,13 +130,13 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--repeats", type=int, default=30)
     args = ap.parse_args()
-    warm_up(["reeds_shepp"])
+    warm_up(["reeds_shepp", "dubins", "holonomic"])
     w = sys.stdout.write
     w(f"set-up, ms (median and minimum of {args.repeats}); ratio = pathviz median / peer median\n")
-    w(f"{'obstacles':>9} | {'parse':^15} | {'first run':^15} | {'cached':^15} | "
+    w(f"{'scene':>13} | {'parse':^15} | {'first run':^15} | {'cached':^15} | "
       f"{'peer: union':^15} | {'first/peer':>10} {'cached/peer':>11}\n")
-    for n, data in scenes():
-        w(row(n, data, args.repeats))
+    for label, data in scenes():
+        w(row(label, data, args.repeats))
         sys.stdout.flush()
     w(fresh_process())
     if SETUP_CACHE is not None:
