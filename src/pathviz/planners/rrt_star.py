@@ -9,6 +9,9 @@ the nearest node must be free), then:
 - *rewire*: each of those neighbours that would be reached more cheaply through ``x`` gets ``x``
   as its parent, and its whole subtree becomes cheaper by the same amount.
 
+Both try only motions within ``range`` (as OMPL's RRTstar): with k(n) in the hundreds most
+neighbours of a young tree are far, and a long motion is costly to check and seldom free.
+
 With k(n) above 2^(d + 1) e (1 + 1/d) log n the cost of the best path converges to the optimum
 as the tree grows (asymptotic optimality; d is the dimension of the configuration space). That is
 the k-nearest constant of Karaman and Frazzoli's proof as OMPL's RRTstar uses it; the smaller
@@ -154,9 +157,11 @@ class RRTStar(Planner):
         k = min(len(tree), math.ceil(k_rrt * math.log(len(tree) + 1)))
         ids, into = tree.nn.k_nearest(pose, k)  # costs from each neighbour to the new pose
         parent, edge = near, path
-        # the neighbours that would reach the new pose more cheaply than ``near``, cheapest first
+        # the neighbours within range that would reach the new pose more cheaply than ``near``,
+        # cheapest first (a motion longer than a step is not tried, as in OMPL's RRTstar)
         totals = self.cost[ids] + into
-        cheaper = np.flatnonzero(totals < self.cost[near] + path.cost - _EPS)
+        cheaper = np.flatnonzero((totals < self.cost[near] + path.cost - _EPS)
+                                 & (into < self.p["range"]))
         for j in cheaper[np.lexsort((ids[cheaper], totals[cheaper]))]:
             i = int(ids[j])
             got = space.steer_checked(tree.pose(i), pose)
@@ -181,7 +186,8 @@ class RRTStar(Planner):
         pose = tree.pose(new)
         idx = np.asarray(ids, dtype=np.int64)
         out = space.distance(pose, tree.nn.active[idx])  # costs from the new pose to each
-        for j in np.flatnonzero(self.cost[new] + out < self.cost[idx] - _EPS):
+        for j in np.flatnonzero((self.cost[new] + out < self.cost[idx] - _EPS)
+                                & (out < self.p["range"])):
             i = int(idx[j])
             # the cost of ``i`` may have fallen since (a rewiring above lowered its subtree)
             if self.cost[new] + out[j] >= self.cost[i] - _EPS or i == tree.parents[new]:
