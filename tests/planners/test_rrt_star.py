@@ -89,12 +89,15 @@ def test_zero_improvement_iterations_stop_at_the_first_path() -> None:
     assert events[-1].stats.iterations == first.iteration
 
 
-@pytest.mark.parametrize("model,radius,iterations", [("holonomic", None, 400),
+@pytest.mark.parametrize("model,radius,iterations", [("holonomic", None, 1500),
                                                      ("reeds_shepp", 2.0, 2500),
                                                      ("dubins", 2.0, 400)])
 def test_open_space_cost_approaches_the_direct_motion(model: str, radius: float | None,
                                                       iterations: int) -> None:
-    """With no obstacles the optimum is the direct local path: never beaten, closely approached."""
+    """With no obstacles the optimum is the direct local path: never beaten, closely approached.
+
+    Parents and rewirings are tried within ``range`` only, so with a range of 3 m the path
+    straightens over some hundreds of iterations (the holonomic robot's random headings too)."""
     extra = {"turning_radius": radius} if radius else {}
     sc = scene([], model, start=(2, 2, 0), goal=(18, 14, 1.0), bounds=(0, 0, 20, 20), **extra)
     s, events = run(sc, seed=4, range=3.0, improve_iterations=iterations)
