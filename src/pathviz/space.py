@@ -47,7 +47,8 @@ class PlanningSpace:
         self.last_motion: NDArray[np.float64] | None = None
         self._block = np.empty((0, model.dim))
         self._next = 0
-        # Dubins and Reeds-Shepp cars on the compiled checker: steer, cut and sample in one call.
+        # Dubins and Reeds-Shepp cars on the compiled checker: steer, cut, sample and check in one
+        # call (pathviz._motion).
         self._step = (step_for(model, resolution)
                       if self._beyond is None and checker.compiled else None)
         self._kernel = checker.kernel
