@@ -188,3 +188,22 @@ def test_informed_samples_are_uniform_over_ellipse_and_bounds() -> None:
             a, b = cost / 2, math.sqrt(9 - 4)
             inner = ((q[:, 0] - centre[0]) / a) ** 2 + ((q[:, 1] - centre[1]) / b) ** 2 < 0.25
             assert 0.21 < inner.mean() < 0.29
+
+
+@pytest.mark.parametrize("planner", ["rrt-star", "prm-star"])
+def test_an_anytime_run_to_its_time_limit_keeps_the_last_of_it_to_shorten_the_path(planner):
+    """Improving stops 2.5 % before the limit, so the path is shortcut within the budget."""
+    sc = example_as("narrow_passage_reeds_shepp", "reeds_shepp")
+    s = setup(sc, planner, {"time_limit": 0.6, "improve_iterations": 2_000_000,
+                            "max_nodes": 200_000, "max_iterations": 2_000_000}, 1)
+    r = collect(run_setup(s))
+    assert r.solved and r.solution is not None
+    assert "kept to shorten the path" in s.planner.stop and "15 ms" in s.planner.stop
+    assert s.term.elapsed() <= 0.6 + 0.05
+    assert r.solution.length < r.solution.raw_length - 1e-6  # the kept time was used
+    unshortened = setup(sc, planner, {"time_limit": 0.6, "improve_iterations": 2_000_000,
+                                      "max_nodes": 200_000, "max_iterations": 2_000_000,
+                                      "shortcut": False}, 1)
+    collect(run_setup(unshortened))
+    assert unshortened.planner.stop.startswith("time limit of 0.6 s reached")
+    assert "kept" not in unshortened.planner.stop

@@ -44,6 +44,8 @@ RANGE = Param("range", float, 8.0, 0.05, 1000.0,
               "Longest motion added to a tree in one step (a cost: metres for cars)", "m")
 
 Solve = Generator[Event, None, list[LocalPath] | None]
+SHORTEN_SHARE, SHORTEN_MAX = 0.025, 0.1
+"""An anytime planner's path is shortcut in the last 2.5 % of its time limit (at most 0.1 s)."""
 
 
 class Extend(Enum):
@@ -104,6 +106,19 @@ class Planner(ABC):
     def stop_reason(self, term: Termination) -> str | None:
         self.stop = term.reason(self.iterations, self.nodes)
         return self.stop
+
+    def time_to_shorten(self, term: Termination) -> bool:
+        """Whether an anytime planner with a path should stop improving it now, leaving the rest
+        of its time (:data:`SHORTEN_SHARE` of the limit, at most :data:`SHORTEN_MAX` s) to
+        shortcutting, which shares the run's budget (``shortcut`` on)."""
+        if not self.p.get("shortcut"):
+            return False
+        keep = min(SHORTEN_SHARE * term.time_limit_s, SHORTEN_MAX)
+        if term.elapsed() < term.time_limit_s - keep:
+            return False
+        self.stop = (f"time limit of {term.time_limit_s:g} s reached (the last {keep * 1e3:.0f} ms "
+                     f"kept to shorten the path)")
+        return True
 
     @abstractmethod
     def solve(self, space: PlanningSpace, problem: Problem, term: Termination) -> Solve:

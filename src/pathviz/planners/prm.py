@@ -112,17 +112,22 @@ class PRM(Planner):
 
     # -- phase one: roadmap ------------------------------------------------------------------
     def _grow(self, space: PlanningSpace, term: Termination,
-              informed: tuple[NDArray, NDArray, float] | None = None
+              informed: tuple[NDArray, NDArray, float] | None = None, found: bool = False
               ) -> Generator[Event, None, None]:
         """Add a batch of free samples (drawn as ``PlanningSpace.sample_free`` draws them with
-        ``informed``) and try their edges."""
+        ``informed``) and try their edges; with a path ``found``, stop when the rest of the time
+        is for shortening it (:meth:`Planner.time_to_shorten`)."""
+
+        def halt() -> bool:
+            return self.stop_reason(term) is not None or (found and self.time_to_shorten(term))
+
         rm = self.roadmap
         assert rm is not None
         first = len(rm)
         # Small batches first, so easy queries end early; then a quarter of the roadmap at a time,
         # so the queries' cost stays proportional to the roadmap's growth.
         for pose in space.sample_free(max(self.p["samples"], first // 4), informed=informed):
-            if self.stop_reason(term) is not None:
+            if halt():
                 return
             self.iterations += 1
             yield SampleDrawn(self.iterations, pose, True)
@@ -135,7 +140,7 @@ class PRM(Planner):
             if not space.symmetric:
                 pairs += [(j, i) for j in self._near(rm.nn_into, q, i)]
             for a, b in pairs:
-                if self.stop_reason(term) is not None:
+                if halt():
                     return
                 if b not in rm.out[a]:
                     yield from self._try_edge(space, rm, a, b)

@@ -7,7 +7,8 @@ configuration space, ``rewire_factor`` >= 1) the shortest path in the roadmap co
 optimum as the roadmap grows, where PRM's fixed k gives no such guarantee. The roadmap is built
 and searched as PRM's (:mod:`pathviz.planners.prm`), directed for cars that cannot reverse, and
 kept for further queries. After the first path the roadmap grows for ``improve_iterations`` more
-samples (or until the budget ends), searched again after each batch; with ``informed`` those
+samples (or until the budget ends, less the part of a time limit kept to shortcut the path),
+searched again after each batch; with ``informed`` those
 samples come from where a cheaper path could pass (:meth:`PlanningSpace.sample_informed`).
 """
 
@@ -83,8 +84,9 @@ class PRMStar(PRM):
             if first is not None and self.iterations - first >= self.p["improve_iterations"]:
                 self.stop = f"improved for {self.p['improve_iterations']} samples"
                 return best
-            if self.stop_reason(term) is not None:
+            if self.stop_reason(term) is not None or (best is not None
+                                                      and self.time_to_shorten(term)):
                 return best
             informed = ((problem.start, problem.goal, best_cost)
                         if self.p["informed"] and best is not None else None)
-            yield from self._grow(space, term, informed)
+            yield from self._grow(space, term, informed, best is not None)

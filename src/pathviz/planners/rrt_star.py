@@ -18,7 +18,8 @@ the k-nearest constant of Karaman and Frazzoli's proof as OMPL's RRTstar uses it
 e (1 + 1/d), PRM*'s, gives a tree whose parents are too near to straighten a path: on
 open_holonomic at 3000 nodes its raw path cost 3 % more. The planner is *anytime*:
 it keeps improving after the first path and reports every improvement (:class:`CostImproved`),
-until the budget ends or ``improve_iterations`` iterations have passed since the first path.
+until the budget ends or ``improve_iterations`` iterations have passed since the first path (of a
+time limit it keeps the last 2.5 %, at most 0.1 s, to shortcut the path: ``time_to_shorten``).
 After the first path of cost c the samples come from the ellipse of positions whose straight-line
 distances to the start and goal sum to less than c (``informed``; Gammell, Srinivasa and Barfoot,
 "Informed RRT*", IROS 2014): every model's cost is at least that distance, so no cheaper path
@@ -104,6 +105,8 @@ class RRTStar(Planner):
         while self.stop_reason(term) is None:
             if first is not None and self.iterations - first >= self.p["improve_iterations"]:
                 self.stop = f"improved for {self.p['improve_iterations']} iterations"
+                break
+            if first is not None and self.time_to_shorten(term):
                 break
             self.iterations += 1
             # Towards the goal only until it is reached: afterwards a goal sample would add the
