@@ -59,3 +59,21 @@ def integrate(path):  # type: ignore[no-untyped-def]
             x, y = cx + radius * math.sin(th2), cy - radius * math.cos(th2)
         th += seg.turn
     return np.array([x, y, th])
+
+
+def samples_after_a_path(sc: Scenario, events: list[Any]) -> tuple[list[Any], list[bool]]:
+    """The samples an anytime run drew once it had a path, and for each whether it lay outside
+    the informed ellipse of the best cost known then (straight-line distances to start and goal
+    summing to that cost or more)."""
+    from pathviz.events import CostImproved, SampleDrawn
+
+    (sx, sy), (gx, gy) = sc.start[:2], sc.goal[:2]
+    best, poses, outside = math.inf, [], []
+    for e in events:
+        if isinstance(e, CostImproved):
+            best = min(best, e.cost)
+        elif isinstance(e, SampleDrawn) and math.isfinite(best):
+            x, y = e.pose[:2]
+            poses.append(e.pose)
+            outside.append(math.hypot(x - sx, y - sy) + math.hypot(x - gx, y - gy) >= best)
+    return poses, outside

@@ -8,9 +8,9 @@ import math
 import numpy as np
 import pytest
 
-from helpers import example_as, scene
+from helpers import example_as, samples_after_a_path, scene
 from pathcheck import path_problems
-from pathviz.events import CostImproved, EdgeAdded, SampleDrawn, SolutionFound, Status
+from pathviz.events import CostImproved, EdgeAdded, SolutionFound, Status
 from pathviz.planners.prm_star import PRMStar
 from pathviz.run import run_setup, setup
 
@@ -63,17 +63,9 @@ def test_open_space_cost_approaches_the_direct_motion(model: str, radius: float 
 @pytest.mark.parametrize("model", ["holonomic", "reeds_shepp"])
 def test_after_the_first_path_new_samples_lie_where_a_cheaper_path_could_pass(model: str) -> None:
     sc = example_as("open_holonomic", model)
-    start, goal = np.array(sc.start), np.array(sc.goal)
     for informed in (True, False):
         _, events = run(sc, seed=3, informed=informed, improve_iterations=400)
-        best, outside, after = math.inf, 0, 0
-        for e in events:
-            if isinstance(e, CostImproved):
-                best = min(best, e.cost)
-            elif isinstance(e, SampleDrawn) and math.isfinite(best):
-                x, y = e.pose[:2]
-                after += 1
-                outside += math.hypot(x - start[0], y - start[1]) + math.hypot(
-                    x - goal[0], y - goal[1]) >= best
-        assert after >= 300
-        assert (outside == 0) if informed else (outside > after / 10), (informed, outside, after)
+        poses, outside = samples_after_a_path(sc, events)
+        assert len(poses) >= 300
+        missed = sum(outside)
+        assert (missed == 0) if informed else (missed > len(poses) / 10), (informed, missed)

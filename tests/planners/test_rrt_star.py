@@ -9,9 +9,9 @@ from typing import Any
 import numpy as np
 import pytest
 
-from helpers import box, example_as, scene
+from helpers import box, example_as, samples_after_a_path, scene
 from pathcheck import Robot, edge_problems, path_problems
-from pathviz.events import CostImproved, NodeAdded, Rewired, SampleDrawn, SolutionFound, Status
+from pathviz.events import CostImproved, NodeAdded, Rewired, SolutionFound, Status
 from pathviz.run import collect, plan, run_setup, setup
 
 
@@ -146,23 +146,15 @@ def test_after_the_first_path_samples_come_from_the_informed_ellipse(model: str)
     """Once a path of cost c is known, every sample lies where a cheaper path could pass: its
     straight-line distances to start and goal sum to less than c (and it is in the bounds)."""
     sc = example_as("open_holonomic", model)
-    start, goal = np.array(sc.start), np.array(sc.goal)
     xmin, ymin, xmax, ymax = sc.bounds
     for informed in (True, False):
         _, events = run(sc, seed=1, informed=informed, improve_iterations=600)
-        best, outside, after = math.inf, 0, 0
-        for e in events:
-            if isinstance(e, CostImproved):
-                best = min(best, e.cost)
-            elif isinstance(e, SampleDrawn) and math.isfinite(best):
-                x, y = e.pose[:2]
-                assert xmin <= x <= xmax and ymin <= y <= ymax
-                after += 1
-                outside += math.hypot(x - start[0], y - start[1]) + math.hypot(
-                    x - goal[0], y - goal[1]) >= best
-        assert after > 300
+        poses, outside = samples_after_a_path(sc, events)
+        assert all(xmin <= q[0] <= xmax and ymin <= q[1] <= ymax for q in poses)
+        assert len(poses) > 300
         # uniform samples fall outside the ellipse often; informed ones never
-        assert (outside == 0) if informed else (outside > after / 10), (informed, outside, after)
+        missed = sum(outside)
+        assert (missed == 0) if informed else (missed > len(poses) / 10), (informed, missed)
 
 
 def test_informed_samples_are_uniform_over_ellipse_and_bounds() -> None:
