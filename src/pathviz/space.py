@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -51,7 +50,7 @@ class PlanningSpace:
         # call (pathviz._motion).
         self._step = (step_for(model, resolution)
                       if self._beyond is None and checker.compiled else None)
-        self._kernel = checker.kernel
+        self._kernel = checker.kernel or ()
 
     @property
     def checks(self) -> int:
@@ -141,10 +140,12 @@ class PlanningSpace:
         ``check_motion(path)``; a longer one comes back unchecked (not reached, and its path
         not to be used).
         """
-        first = 1 if keep_start or whole else 0
-        if self._step is not None and self._kernel is not None:  # steer and check in one call
+        if self._step is not None:  # a car on the compiled checker: steer and check in one call
+            first = 1 if keep_start or whole else 0
             fused = self._step.checked(a, b, limit, keep_start, first, whole, self._kernel)
-            if fused is not None and fused is not UNDECIDED:
+            if fused is None:
+                return None
+            if fused is not UNDECIDED:
                 (path, reached, poses), index, code = fused
                 if code == UNCHECKED:  # a join that does not reach
                     return path, False, None
@@ -155,26 +156,15 @@ class PlanningSpace:
                                            else Collision(index + first, code))
                 todo = poses[first : len(poses) - 1 + first]
                 return path, reached, self._first_hit(poses, todo, first)
-            got: Any = fused
-        else:
-            got = UNDECIDED if self._step is None else self._step(a, b, limit, keep_start)
-        if got is UNDECIDED:
-            path = self.model.steer(a, b)
-            if path is None:
-                return None
-            reached = path.cost <= limit
-            if whole:
-                return path, reached, self.check_motion(path) if reached else None
-            if not reached:
-                path = path.prefix(limit) if keep_start else path.suffix(limit)
-            return path, reached, self.check_motion(path, free_end=not keep_start)
-        if got is None:
+        path = self.model.steer(a, b)
+        if path is None:
             return None
-        path, reached, poses = got
-        if whole and not reached:
-            return path, False, None
-        self.last_motion = poses
-        return path, reached, self._first_hit(poses, poses[first : len(poses) - 1 + first], first)
+        reached = path.cost <= limit
+        if whole:
+            return path, reached, self.check_motion(path) if reached else None
+        if not reached:
+            path = path.prefix(limit) if keep_start else path.suffix(limit)
+        return path, reached, self.check_motion(path, free_end=not keep_start)
 
     def _first_hit(self, poses: NDArray[np.float64], todo: NDArray[np.float64],
                    first: int) -> Collision | None:
