@@ -129,7 +129,8 @@ def _planners(args: argparse.Namespace) -> int:
         for p in cls.params:
             rng = f" [{p.low:g}..{p.high:g}]" if p.low is not None and p.high is not None else ""
             unit = f" {p.unit}" if p.unit else ""
-            _out(f"    {p.name} ({p.kind.__name__}, default {p.default}{unit}{rng}): "
+            default = "auto" if p.default is None else f"{p.default}{unit}"
+            _out(f"    {p.name} ({p.kind.__name__}, default {default}{rng}): "
                  f"{p.description}")
     return 0
 

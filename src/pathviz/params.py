@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from pathviz.scenario import ScenarioError
+from pathviz.scenario import RobotSpec, ScenarioError
 
 __all__ = ["Param", "resolve", "parse_assignment"]
 
@@ -23,9 +23,14 @@ class Param:
     description: str = ""
     unit: str = ""
     choices: tuple[str, ...] = ()  # a ``str`` parameter: the values it takes
+    auto: Callable[[str, float | None], Any] | None = None
+    """With ``default`` None: the value chosen, from the robot's model name and turning radius,
+    when none is given (null, or ``auto`` on the command line, asks for it too)."""
 
     def check(self, value: Any) -> Any:
         loc = ["params", self.name]
+        if value is None and self.auto is not None:
+            return None
         if self.kind is str:
             if value not in self.choices:
                 raise ScenarioError.at(loc, f"must be one of {', '.join(self.choices)}")
@@ -53,8 +58,13 @@ class Param:
                 "unit": self.unit, **({"choices": list(self.choices)} if self.choices else {})}
 
 
-def resolve(specs: tuple[Param, ...], values: Mapping[str, Any] | None) -> dict[str, Any]:
-    """Defaults overridden by ``values``; unknown names and bad values raise ScenarioError."""
+def resolve(specs: tuple[Param, ...], values: Mapping[str, Any] | None,
+            robot: RobotSpec | None = None) -> dict[str, Any]:
+    """Defaults overridden by ``values``; unknown names and bad values raise ScenarioError.
+
+    A parameter chosen automatically (:attr:`Param.auto`) and not given takes its value for
+    ``robot``; without a robot it stays None.
+    """
     by_name = {p.name: p for p in specs}
     out = {p.name: p.default for p in specs}
     for name, value in (values or {}).items():
@@ -62,6 +72,10 @@ def resolve(specs: tuple[Param, ...], values: Mapping[str, Any] | None) -> dict[
             known = ", ".join(sorted(by_name))
             raise ScenarioError.at(["params", name], f"unknown parameter (known: {known})")
         out[name] = by_name[name].check(value)
+    if robot is not None:
+        for p in specs:
+            if out[p.name] is None and p.auto is not None:
+                out[p.name] = p.auto(robot.model, robot.turning_radius)
     return out
 
 
@@ -73,6 +87,8 @@ def parse_assignment(text: str, specs: tuple[Param, ...]) -> tuple[str, Any]:
         known = ", ".join(sorted(by_name))
         raise ScenarioError.at(["params", name], f"expected NAME=VALUE with NAME one of {known}")
     kind = by_name[name].kind
+    if by_name[name].auto is not None and raw.strip().lower() == "auto":
+        return name, None
     if kind is str:
         return name, by_name[name].check(raw.strip())
     if kind is bool:

@@ -81,7 +81,7 @@ def _setup(scenario: Scenario, planner: str, params: Mapping[str, Any] | None, s
            term: Termination | None) -> Setup:
     cls = get_planner(planner)
     check_applies(cls, scenario.robot.model)
-    values = resolve(cls.params, params)
+    values = resolve(cls.params, params, scenario.robot)
     model = build_model(scenario.robot)
     make = getattr(model, "make_checker", None)  # a model with a checker of its own (trailer)
     checker = (make(scenario.bounds, scenario.obstacles) if make is not None else

@@ -12,8 +12,10 @@ function niceName(name) {
 }
 
 /**
- * spec: {name, label?, what?, type: "int"|"float"|"bool", min?, max?, unit?, description?, scale?}
- * `what` names the field in messages where the label alone is ambiguous ("start x").
+ * spec: {name, label?, what?, type: "int"|"float"|"bool", min?, max?, unit?, description?, scale?,
+ * default?}. `what` names the field in messages where the label alone is ambiguous ("start x").
+ * A parameter whose `default` is null is chosen for the robot unless given: its field may stay
+ * empty ("auto"), which stands for null.
  * `scale` converts the stored value to the shown one (e.g. 180/pi for degrees).
  * onChange(value) receives stored values only when valid; onCheck(error) is called when the field's
  * error (a string, or null) changes. `problem(text)` adds a refusal the field cannot see by itself
@@ -51,6 +53,8 @@ export function numberField(spec, value, onChange, onCheck = () => {}) {
   if (lo !== null) input.min = String(round(lo * scale));
   if (hi !== null) input.max = String(round(hi * scale));
   const show = (v) => (v === null || v === undefined ? "" : String(round(v * scale)));
+  const auto = spec.default === null;
+  if (auto) input.placeholder = t("field.auto", "auto");
   input.value = show(value);
   wrap.appendChild(input);
 
@@ -70,6 +74,7 @@ export function numberField(spec, value, onChange, onCheck = () => {}) {
     const raw = input.value.trim();
     const v = Number(raw);
     const at = (k) => words(k * scale);
+    if (raw === "" && auto) return null;
     if (raw === "" || !Number.isFinite(v)) return t("field.number", "enter a number");
     if (spec.type === "int" && !Number.isInteger(v)) return t("field.whole", "must be a whole number");
     if (lo !== null && v < lo * scale - 1e-9) return t("field.min", `must be at least ${at(lo)}`, { min: at(lo) });
@@ -87,14 +92,21 @@ export function numberField(spec, value, onChange, onCheck = () => {}) {
     input.setAttribute("aria-invalid", err ? "true" : "false");
     hint.textContent = err ?? range;
     if (err !== error) { error = err; onCheck(err); }
-    return own ? null : Number(input.value) / scale;
+    return own ? undefined : input.value.trim() === "" ? null : Number(input.value) / scale;
   }
   input.addEventListener("change", () => {
     const v = check();
-    if (v !== null) onChange(spec.type === "int" ? Math.round(v) : v);
+    if (v !== undefined) onChange(v === null || spec.type !== "int" ? v : Math.round(v));
   });
   input.addEventListener("input", check);
-  field.value = () => check();
+  /** An "auto" field: the value a run chose for it (shown while the field is empty). */
+  if (auto) {
+    field.ran = (v) => {
+      input.placeholder = typeof v === "number"
+        ? t("field.autoRan", `auto (ran ${words(v * scale)})`, { value: words(v * scale) }) : t("field.auto", "auto");
+    };
+  }
+  field.value = () => check() ?? null; // null: refused (or, in an auto field, empty)
   field.problem = (text) => { extra = text; check(); };
   /** Show the state's value `v`; a refused entry stays until `v` changes, or with `force`. */
   field.set = (v, force = false) => {

@@ -240,7 +240,7 @@ async function boot() {
       const loaded = st.loads !== loads;  // a new scene: its values replace refused entries
       loads = st.loads;
       robotForm.render(st.scenario, running, loaded);
-      plannerForm.render(st.settings, running, loaded);
+      plannerForm.render(st.settings, running, loaded, st.run?.meta);
       runCheck.render(st);
       room.picks.render();  // after the forms: it mirrors their selects
     }

@@ -74,14 +74,19 @@ export class PlannerForm {
     this.fields = {};
   }
 
-  /** `force`: show the settings even over refused entries (new settings were loaded). */
-  render(settings, locked = false, force = false) {
+  /**
+   * `force`: show the settings even over refused entries (new settings were loaded). `ran`: the
+   * drawn run's meta; a field left to the server ("auto") shows the value that run used.
+   */
+  render(settings, locked = false, force = false, ran = null) {
     if (!this.planners.length) return;
     if (settings.planner !== this.key) this.build(settings);
+    const used = ran && ran.planner === settings.planner ? ran.params ?? {} : {};
     for (const [name, f] of Object.entries(this.fields)) {
       if (name === "seed") f.set(settings.seed, force);
       else if (name !== "planner") f.set(settings.params[name], force);
       else f.set(settings.planner);
+      f.ran?.(used[name]);
     }
     this.el.querySelectorAll("input, select, button").forEach((e) => { e.disabled = locked; });
   }

@@ -198,6 +198,7 @@ export class Runner {
     switch (msg.type) {
       case "started":
         run.meta.run = msg.run;
+        if (msg.params) run.meta.params = msg.params; // as run: a range left to the server is filled in
         run.following = true;
         this.store.set({ runState: "running" });
         break;

@@ -92,7 +92,7 @@ const STRINGS = {
     "requery.refused": "dotaz odmítnut: {why}", "requery.closed": "spojení se ukončilo",
     "requery.lost": "cestovní mapa už není zachována ({why}): úpravy běh zahodí",
     // form fields, reasons a run cannot start, the example shown
-    "field.number": "zadejte číslo", "field.whole": "musí být celé číslo", "field.min": "musí být alespoň {min}",
+    "field.number": "zadejte číslo", "field.auto": "auto", "field.autoRan": "auto (běh: {value})", "field.whole": "musí být celé číslo", "field.min": "musí být alespoň {min}",
     "field.max": "smí být nejvýše {max}", "field.more": "musí být větší než {min}",
     "field.below": "musí být < {other} ({value})", "field.above": "musí být > {other} ({value})",
     "why.model": "tento server nemá plánovač pro model {model}", "why.planner_models": "{planner} plánuje jen pro {models}, ne pro {model}", "why.head": "Spustit nelze, dokud neopravíte",

@@ -123,4 +123,4 @@ def test_read_back_as_planner_arena_reads_it(ours: Path) -> None:
         assert 0 < t < 30 and nodes >= 2 and checks > 0
         assert 0 < length <= raw + 1e-9  # shortcutting never lengthens a path
     settings = conn.execute("SELECT settings FROM plannerConfigs").fetchone()[0]
-    assert "max_iterations = 3000\n;" in settings and "range = 8.0\n;" in settings
+    assert "max_iterations = 3000\n;" in settings and "range = auto\n;" in settings

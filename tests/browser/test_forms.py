@@ -337,3 +337,32 @@ def test_refusals_in_czech(applet):
         expect(applet.page.locator("#example-summary")).to_contain_text("Vlastní scéna")
     finally:
         applet.open("/")
+
+
+def test_a_range_left_empty_is_chosen_for_the_car_and_shown_after_the_run(browser_context,
+                                                                         live_server):
+    """RRT-Connect's range is "auto": the field may stay empty, the run sends null, and the
+    server's choice for this car (two turning radii: 6 m) is shown in the field afterwards.
+    A page of its own: the module's page carries values chosen by the tests before."""
+    applet = Applet(browser_context.new_page(), live_server).open()
+    applet.open_example("maze_reeds_shepp")
+    applet.choose_planner("rrt-connect")
+    box = applet.page.locator("#planner-form input[name=range]")
+    expect(box).to_have_value("")
+    expect(box).to_have_attribute("placeholder", "auto")
+    assert applet.get("settings.params.range") is None
+    fill(applet, "planner", "range", "5")
+    applet.wait("p.settings.params.range === 5")
+    fill(applet, "planner", "range", "")
+    applet.wait("p.settings.params.range === null")
+    expect(field(applet, "planner", "range")).not_to_have_class("field invalid")
+    expect(run_button(applet)).not_to_have_attribute("aria-describedby", "status")
+    applet.set_speed(None)
+    applet.command("run")
+    applet.wait("p.mode === 'done'", timeout=30_000)
+    expect(box).to_have_attribute("placeholder", "auto (ran 6)")
+    expect(box).to_have_value("")
+    applet.screenshot("auto-range")
+    applet.choose_planner("rrt")  # another planner: its own range, a number
+    expect(box).to_have_value("8")
+    assert not applet.errors, applet.errors

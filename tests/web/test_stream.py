@@ -46,6 +46,22 @@ def test_a_run_streams_started_events_result_done(client, open_scene, talk, help
     assert got[-1] == {"type": "state", "run": 1, "state": "done", "delivered": len(events)}
 
 
+def test_a_run_echoes_the_range_chosen_for_its_robot(client, talk):
+    """RRT-Connect's range left open (null, as the applet sends it) is the one its car gets."""
+    listed = {p["name"]: p for p in client.get("/api/planners").json()}
+    rng = next(q for q in listed["rrt-connect"]["params"] if q["name"] == "range")
+    assert rng["default"] is None and "two turning radii" in rng["description"]
+    scene = client.get("/api/examples/maze_reeds_shepp").json()  # turning radius 3 m
+    for asked, want in ((None, 6.0), (4.5, 4.5)):
+        with client.websocket_connect("/ws/plan") as ws:
+            t = talk(ws)
+            t.send(type="plan", scenario=scene, planner="rrt-connect",
+                   params={**FAST, "max_nodes": 50, "range": asked}, seed=1)
+            started = t.recv()
+            assert started["type"] == "started" and started["params"]["range"] == want
+            t.run_to_end()
+
+
 def test_same_seed_same_events_as_the_core(client, maze_scene, talk, helpers):
     runs = []
     for _ in range(2):

@@ -62,8 +62,11 @@ REQUIRED = {"experiments": {"id", "name", "setup"}, "plannerConfigs": {"id", "na
 
 
 def settings_text(params: Mapping[str, Any]) -> str:
-    """A planner configuration as OMPL writes one: ``name = value`` lines, each ended by ``;``."""
-    return "".join(f"{k} = {json.dumps(params[k])}\n;" for k in sorted(params))
+    """A planner configuration as OMPL writes one: ``name = value`` lines, each ended by ``;``.
+
+    A parameter chosen for each scenario's robot (RRT-Connect's range) reads ``auto``."""
+    return "".join(f"{k} = {'auto' if params[k] is None else json.dumps(params[k])}\n;"
+                   for k in sorted(params))
 
 
 def _cpuinfo() -> str:

@@ -78,7 +78,12 @@ class Planner(ABC):
             cls.models, cls.why_not = STEERED_MODELS, EXACT_ONLY
 
     def __init__(self, values: Mapping[str, Any] | None = None) -> None:
+        """``values``: resolved for the run's robot (:func:`pathviz.params.resolve`) where a
+        parameter is chosen for it."""
         self.p = resolve(self.params, values)
+        unset = [p.name for p in self.params if self.p[p.name] is None]
+        if unset:
+            raise ValueError(f"{', '.join(unset)}: chosen for the robot; resolve it first")
         self.iterations = 0
         self.nodes = 0
         self.edges = 0

@@ -7,6 +7,8 @@ robots whose paths cannot be reversed (Dubins cars).
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from pathviz.events import SampleDrawn, TreeId, TreesConnected
 from pathviz.planners.base import COMMON_PARAMS, RANGE, Extend, Planner, Solve, add_root, tree_for
 from pathviz.planners.propagation import GOAL_TOLERANCE, bridge, link, to_goal
@@ -14,14 +16,37 @@ from pathviz.planners.tree import Tree, join
 from pathviz.problem import Problem, Termination
 from pathviz.space import PlanningSpace
 
-__all__ = ["RRTConnect"]
+__all__ = ["RRTConnect", "connect_range"]
+
+
+def connect_range(model: str, turning_radius: float | None) -> float:
+    """RRT-Connect's range when none is given: 8 m, or two turning radii for a Dubins or
+    Reeds-Shepp car that turns tighter (at most about 115 degrees of turn per step).
+
+    Its connect step chains steps towards the other tree; for a car that turns tightly a long
+    step towards a pose beside or behind it loops round and hits a wall. On the benchmark scenes
+    of cars with a 3 m turning radius (benchmarks/bench_ompl.py's, 40 seeds, set-up included),
+    6 m steps took 0.82 of the mean time of 8 m steps in the twisting corridor, 0.78 in the
+    Reeds-Shepp maze, 0.93 in the 400-polygon forest and 0.99 in the 100-polygon one. Holonomic
+    robots were faster with 8 m (the bug trap, 10 seeds: 4.3 ms against 6.5), and so were the
+    open scenes of cars with a 4 m radius.
+    """
+    r = turning_radius
+    return min(RANGE.default, 2.0 * r) if model in ("dubins", "reeds_shepp") and r else \
+        RANGE.default
+
+
+CONNECT_RANGE = replace(
+    RANGE, default=None, auto=connect_range,
+    description="Longest motion added to a tree in one step (a cost: metres for cars); when not "
+                "given, 8 m, or two turning radii for a Dubins or Reeds-Shepp car if that is less")
 
 
 class RRTConnect(Planner):
     name = "rrt-connect"
     label = "RRT-Connect"
     summary = "Two trees, from start and goal; one extends, the other tries to connect to it; swap."
-    params = (RANGE, *GOAL_TOLERANCE, *COMMON_PARAMS)
+    params = (CONNECT_RANGE, *GOAL_TOLERANCE, *COMMON_PARAMS)
 
     def solve(self, space: PlanningSpace, problem: Problem, term: Termination) -> Solve:
         self.goal = problem.goal

@@ -127,7 +127,7 @@ def prepare_compare(body: CompareRequest, settings: Settings) -> CompareJob:
             cls = get_planner(choice.planner)
             check_applies(cls, scenario.robot.model)
             params = capped_params(cls, choice.params, settings, settings.request_timeout_s)
-            shown.append(resolve(cls.params, params))
+            shown.append(resolve(cls.params, params, scenario.robot))
         except ScenarioError as exc:
             raise InputError([{"loc": ["planners", i, *e["loc"]], "msg": str(e["msg"])}
                               for e in exc.errors]) from None

@@ -143,7 +143,7 @@ class EventPump:
         if gate is not None and not gate.acquire(self._abandoned.is_set, key=self.client):
             raise _Gone
         try:
-            values = resolve(get_planner(self.planner).params, self.params)
+            values = resolve(get_planner(self.planner).params, self.params, self.scenario.robot)
             if self.events is not None:
                 return values, self.events
             self.setup = setup(self.scenario, self.planner, self.params, self.seed, self.term)

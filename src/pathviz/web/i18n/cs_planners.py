@@ -154,6 +154,10 @@ PLANNER_TEXTS: dict[str, str] = {
     "Shorten the found path with the local planner": "Zkrátit nalezenou cestu lokálním plánovačem",
     "Longest motion added to a tree in one step (a cost: metres for cars)":
         "Nejdelší pohyb přidaný do stromu jedním krokem (cena: u aut metry)",
+    "Longest motion added to a tree in one step (a cost: metres for cars); when not given, 8 m, or "
+    "two turning radii for a Dubins or Reeds-Shepp car if that is less":
+        "Nejdelší pohyb přidaný do stromu jedním krokem (cena: u aut metry); není-li zadán, 8 m, "
+        "nebo u Dubinsova či Reeds-Sheppova auta dva poloměry otáčení, je-li to méně",
     "Probability of extending towards the goal instead of a sample":
         "Pravděpodobnost, že se strom rozroste k cíli místo ke vzorku",
     "Nodes closer than this count towards a node's density":
