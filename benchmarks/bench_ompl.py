@@ -86,7 +86,8 @@ def run_pathviz(sc: Scenario, planner: str, seed: int, limit: float) -> tuple[bo
     forget_setups()
     t0 = time.perf_counter()
     scenario = parse_scenario(data)
-    s = setup(scenario, planner, {"time_limit": limit}, seed)
+    s = setup(scenario, planner, {"time_limit": limit}, seed, detail=False)  # as REST without
+    # the tree and the CLI without a picture run
     t1 = time.perf_counter()
     r = collect(run_setup(s))
     t2 = time.perf_counter()

@@ -42,7 +42,7 @@ BUDGET = {"improve_iterations": 2_000_000, "max_nodes": 200_000, "max_iterations
 
 def pathviz_length(sc, planner: str, seed: int, limit: float):  # type: ignore[no-untyped-def]
     """(length, raw length, cost) of a valid path, or None."""
-    s = setup(sc, planner, {**BUDGET, "time_limit": limit}, seed)
+    s = setup(sc, planner, {**BUDGET, "time_limit": limit}, seed, detail=False)
     r = collect(run_setup(s))
     if not r.solved or r.solution is None:
         return None

@@ -34,7 +34,7 @@ def _plan(args: argparse.Namespace) -> int:
     scenario = _load(args.scenario)
     cls = get_planner(args.planner)
     params: dict[str, Any] = dict(parse_assignment(a, cls.params) for a in args.set or [])
-    s = setup(scenario, cls.name, params, args.seed)
+    s = setup(scenario, cls.name, params, args.seed, detail=bool(args.svg))
     result = collect(run_setup(s), keep=bool(args.svg))
     f, sol = result.finished, result.solution
     if args.svg:

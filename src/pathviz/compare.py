@@ -73,7 +73,7 @@ def one_run(scenario: Scenario, entry: Entry, seed: int, cancel: threading.Event
             pull: Pull | None = None) -> RunFigures:
     """Run ``entry`` on ``scenario`` with ``seed`` to its end, as ``pathviz plan`` does."""
     term = Termination(cancel=cancel) if cancel is not None else None
-    s = setup(scenario, entry.planner, entry.params, seed, term)
+    s = setup(scenario, entry.planner, entry.params, seed, term, detail=False)
     events = run_setup(s)
     result = collect(iter(pull(events, s.term)) if pull else events)
     f = result.finished

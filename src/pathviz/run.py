@@ -68,17 +68,19 @@ def _check_pose(space: PlanningSpace, pose: np.ndarray, field_name: str) -> None
 
 
 def setup(scenario: Scenario, planner: str = "rrt-connect", params: Mapping[str, Any] | None = None,
-          seed: int = 0, term: Termination | None = None) -> Setup:
+          seed: int = 0, term: Termination | None = None, detail: bool = True) -> Setup:
     """Check the scenario against its robot and build model, checker, space, problem and planner.
 
     The robot's compiled kernels are made ready first (:func:`warm_up`), before any clock runs.
+    Without ``detail`` the run leaves out the events that only draw the search (samples drawn,
+    motions rejected: :attr:`Planner.detail`), for a caller that reads the result alone.
     """
     _warm(scenario.robot.model)
-    return _setup(scenario, planner, params, seed, term)
+    return _setup(scenario, planner, params, seed, term, detail)
 
 
 def _setup(scenario: Scenario, planner: str, params: Mapping[str, Any] | None, seed: int,
-           term: Termination | None) -> Setup:
+           term: Termination | None, detail: bool = True) -> Setup:
     cls = get_planner(planner)
     check_applies(cls, scenario.robot.model)
     values = resolve(cls.params, params, scenario.robot)
@@ -99,17 +101,19 @@ def _setup(scenario: Scenario, planner: str, params: Mapping[str, Any] | None, s
     term.max_iterations = values["max_iterations"]
     term.max_nodes = values["max_nodes"]
     term.time_limit_s = values["time_limit"]
-    return Setup(scenario, space, Problem(start, goal), cls(values), term)
+    chosen = cls(values)
+    chosen.detail = detail
+    return Setup(scenario, space, Problem(start, goal), chosen, term)
 
 
 def plan(scenario: Scenario, planner: str = "rrt-connect", params: Mapping[str, Any] | None = None,
-         seed: int = 0, term: Termination | None = None) -> Iterator[Event]:
+         seed: int = 0, term: Termination | None = None, detail: bool = True) -> Iterator[Event]:
     """Run a planner on a scenario, yielding its events; the last one is always :class:`Finished`.
 
     Raises :class:`ScenarioError` before the first event for bad input (unknown planner or
-    parameter, start or goal in collision).
+    parameter, start or goal in collision). ``detail``: as for :func:`setup`.
     """
-    s = setup(scenario, planner, params, seed, term)
+    s = setup(scenario, planner, params, seed, term, detail)
     return run_setup(s)
 
 

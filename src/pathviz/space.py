@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from typing import Literal, overload
 
 import numpy as np
 from numpy.typing import NDArray
@@ -128,8 +129,19 @@ class PlanningSpace:
         step = self.extend_motion(a, b, math.inf, True, whole=True)
         return None if step is None else (step[0], step[2])
 
+    @overload
     def extend_motion(self, a: NDArray, b: NDArray, limit: float, keep_start: bool,
-                      whole: bool = False) -> tuple[LocalPath, bool, Collision | None] | None:
+                      whole: bool = ..., hit_path: Literal[True] = ...
+                      ) -> tuple[LocalPath, bool, Collision | None] | None: ...
+
+    @overload
+    def extend_motion(self, a: NDArray, b: NDArray, limit: float, keep_start: bool,
+                      whole: bool = ..., *, hit_path: bool
+                      ) -> tuple[LocalPath | None, bool, Collision | None] | None: ...
+
+    def extend_motion(self, a: NDArray, b: NDArray, limit: float, keep_start: bool,
+                      whole: bool = False, hit_path: bool = True
+                      ) -> tuple[LocalPath | None, bool, Collision | None] | None:
         """A tree's step: the local path from ``a`` to ``b`` cut to its first ``limit`` of cost
         (``keep_start``: a start tree's) or its last (a goal tree's), whether it was not cut,
         and its first collision; None when steering gives no path.
@@ -138,11 +150,13 @@ class PlanningSpace:
         end is the tree's node. Same answer as steer, prefix or suffix, then check_motion.
         With ``whole`` (a tree joining another) only a path within ``limit`` is checked, by
         ``check_motion(path)``; a longer one comes back unchecked (not reached, and its path
-        not to be used).
+        not to be used). Without ``hit_path`` a motion that collides may come back without its
+        path (None): a caller that only counts it saves building it (the cars' compiled step).
         """
         if self._step is not None:  # a car on the compiled checker: steer and check in one call
             first = 1 if keep_start or whole else 0
-            fused = self._step.checked(a, b, limit, keep_start, first, whole, self._kernel)
+            fused = self._step.checked(a, b, limit, keep_start, first, whole, self._kernel,
+                                       hit_path)
             if fused is None:
                 return None
             if fused is not UNDECIDED:

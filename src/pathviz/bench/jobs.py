@@ -93,7 +93,8 @@ def _status(finished: Finished) -> int:
 def run_job(job: Job) -> RunRecord:
     """Run the job as ``pathviz plan`` would; ``time`` is the planner's computing time."""
     before, start = _rss_mb(), time.perf_counter()
-    s = setup(parse_scenario(dict(job.scenario)), job.planner, dict(job.params), job.seed)
+    s = setup(parse_scenario(dict(job.scenario)), job.planner, dict(job.params), job.seed,
+              detail=False)
     solution: SolutionFound | None = None
     finished: Finished | None = None
     progress: list[tuple[float, float, int]] = []

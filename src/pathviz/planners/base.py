@@ -71,6 +71,11 @@ class Planner(ABC):
     models: ClassVar[tuple[str, ...] | None] = None  # the robot models it plans for (None: all)
     why_not: ClassVar[str] = ""  # why it does not plan for the others
     exact_only: ClassVar[bool] = False  # needs exact steering: models and why_not set from it
+    detail: bool = True
+    """Whether ``solve`` yields the search's detail events: the samples drawn (SampleDrawn) and
+    the motions rejected (EdgeRejected), which the applet draws and no result needs. A run whose
+    events nobody reads (REST without the tree, the command line without a picture, benchmarks)
+    turns it off and does not build them; the search, its counts and its result are the same."""
 
     def __init_subclass__(cls, **kwargs: Any) -> None:
         super().__init_subclass__(**kwargs)
@@ -146,13 +151,16 @@ class Planner(ABC):
         node = tree.pose(near)
         # A goal tree's motion starts at the new pose: that pose is checked, the node is known.
         step = space.extend_motion(*((node, q) if tree.forward else (q, node)), self.p["range"],
-                                   tree.forward)
+                                   tree.forward, hit_path=self.detail)
         if step is None:
             return Extend.TRAPPED, -1
         path, reached, hit = step
         if hit is not None:
-            yield self.rejected(space, tree, near, path, hit)
+            if self.detail:  # then the path was built
+                assert path is not None
+                yield self.rejected(space, tree, near, path, hit)
             return Extend.TRAPPED, -1
+        assert path is not None
         new_pose = path.end if tree.forward else path.start
         new = tree.add(new_pose, near, path)
         self.nodes += 1

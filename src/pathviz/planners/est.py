@@ -74,7 +74,8 @@ class EST(Planner):
             i, weight = d.choose(space.rng)
             yield NodeExpanded(t.id, i, weight)
             q = space.sample_near(t.pose(i), self.p["range"])
-            yield SampleDrawn(self.iterations, q)
+            if self.detail:
+                yield SampleDrawn(self.iterations, q)
             result, new = yield from self.extend(space, t, q, near=i)
             if result is not Extend.TRAPPED:
                 d.add(t, new)
@@ -110,7 +111,8 @@ class EST(Planner):
             return None
         hit = space.check_motion(path)
         if hit is not None:
-            yield self.rejected(space, t, new, path, hit, b=None if target < 0 else target)
+            if self.detail:
+                yield self.rejected(space, t, new, path, hit, b=None if target < 0 else target)
             return None
         self.edges += 1
         if len(trees) == 1:

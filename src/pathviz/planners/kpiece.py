@@ -135,7 +135,7 @@ class KPIECE(Planner):
             yield NodeExpanded(tree.id, node, importance)
             to_goal = space.rng.random() < self.p["goal_bias"]
             q = problem.goal if to_goal else space.sample_near(tree.pose(node), self.p["range"])
-            if not to_goal:
+            if not to_goal and self.detail:
                 yield SampleDrawn(self.iterations, q)
             new = yield from self.expand(space, node, q)
             if new is None:
@@ -161,7 +161,8 @@ class KPIECE(Planner):
             return None
         path, _, hit = step
         if hit is not None:
-            yield self.rejected(space, tree, node, path, hit)
+            if self.detail:
+                yield self.rejected(space, tree, node, path, hit)
             part = self.free_part(space, path, hit.index)
             if part is None:
                 return None
@@ -195,7 +196,8 @@ class KPIECE(Planner):
             return None
         to, _, hit = step
         if hit is not None:
-            yield self.rejected(space, tree, new, to, hit)
+            if self.detail:
+                yield self.rejected(space, tree, new, to, hit)
             return None
         self.edges += 1
         return tree.paths_from_root(new) + [to]

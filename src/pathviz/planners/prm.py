@@ -130,7 +130,8 @@ class PRM(Planner):
             if halt():
                 return
             self.iterations += 1
-            yield SampleDrawn(self.iterations, pose, True)
+            if self.detail:
+                yield SampleDrawn(self.iterations, pose, True)
             i = rm.add(pose)
             self.nodes += 1
             yield NodeAdded(TreeId.ROADMAP, i, pose)
@@ -162,7 +163,8 @@ class PRM(Planner):
             return False
         path, hit = got
         if hit is not None:
-            yield _rejection(space, TreeId.ROADMAP, a, b, path, hit)
+            if self.detail:
+                yield _rejection(space, TreeId.ROADMAP, a, b, path, hit)
             return False
         rm.link(a, b, path)
         self.edges += 1

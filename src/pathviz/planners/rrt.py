@@ -34,7 +34,7 @@ class RRT(Planner):
             self.iterations += 1
             to_goal = space.rng.random() < bias
             q = problem.goal if to_goal else space.sample()
-            if not to_goal:
+            if not to_goal and self.detail:
                 yield SampleDrawn(self.iterations, q)
             result, new = yield from self.extend(space, tree, q)
             if not space.exact_steering:

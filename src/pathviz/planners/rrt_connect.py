@@ -58,7 +58,8 @@ class RRTConnect(Planner):
         while self.stop_reason(term) is None:
             self.iterations += 1
             q = space.sample()
-            yield SampleDrawn(self.iterations, q)
+            if self.detail:
+                yield SampleDrawn(self.iterations, q)
             result, new = yield from self.extend(space, a, q)
             if result is not Extend.TRAPPED:
                 if not space.exact_steering and a.forward:  # the trailer: try the goal region
@@ -80,16 +81,20 @@ class RRTConnect(Planner):
             exact = space.exact_steering
             ends = (tree.pose(near), q) if tree.forward else (q, tree.pose(near))
             if exact:  # steered and, within the range, checked in one step
-                step = space.extend_motion(*ends, self.p["range"], tree.forward, whole=True)
+                step = space.extend_motion(*ends, self.p["range"], tree.forward, whole=True,
+                                           hit_path=self.detail)
                 path, fits, hit = (None, False, None) if step is None else step
             else:
                 path = link(self, space, *ends)
                 fits = path is not None
                 hit = None if path is None else space.check_motion(path)
-            if fits and path is not None:
+            if fits:  # within the range: the join is the motion (its path unbuilt if it hits)
                 if hit is not None:
-                    yield self.rejected(space, tree, near, path, hit, b=target)
+                    if self.detail:  # then the path was built
+                        assert path is not None
+                        yield self.rejected(space, tree, near, path, hit, b=target)
                     return None
+                assert path is not None
                 self.edges += 1
                 s, g = (tree, other) if tree.forward else (other, tree)
                 si, gi = (near, target) if tree.forward else (target, near)

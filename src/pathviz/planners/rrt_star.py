@@ -114,7 +114,7 @@ class RRTStar(Planner):
             to_goal = best_end is None and space.rng.random() < self.p["goal_bias"]
             q = (goal if to_goal else space.sample_informed(problem.start, goal, best)
                  if self.p["informed"] and best_end is not None else space.sample())
-            if not to_goal:
+            if not to_goal and self.detail:
                 yield SampleDrawn(self.iterations, q)
             new = yield from self.grow(space, q, k_rrt)
             if new is None:
@@ -154,7 +154,8 @@ class RRTStar(Planner):
             path = path.prefix(self.p["range"])
         hit = space.check_motion(path)
         if hit is not None:
-            yield self.rejected(space, tree, near, path, hit)
+            if self.detail:
+                yield self.rejected(space, tree, near, path, hit)
             return None
         pose = path.end
         k = min(len(tree), math.ceil(k_rrt * math.log(len(tree) + 1)))

@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field, replace
 from enum import StrEnum
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
@@ -35,13 +35,13 @@ class Kind(StrEnum):
     FREE = "H"
 
 
-@dataclass(frozen=True, slots=True)
-class Segment:
+class Segment(NamedTuple):
     """One constant-curvature piece of a local path.
 
     ``length`` is the distance travelled by the reference point (metres, >= 0), ``direction`` is
     +1 forwards or -1 in reverse, ``turn`` the signed heading change (radians), and ``course`` the
-    world-frame direction of travel for ``H`` segments only.
+    world-frame direction of travel for ``H`` segments only. A named tuple, not a frozen
+    dataclass: a tree step builds up to five of them, and a tuple is made in a third of the time.
     """
 
     kind: Kind
@@ -231,11 +231,11 @@ class LocalPath:
         for sg in reversed(self.segments):
             if sg.kind is Kind.FREE:
                 course = (sg.course or 0.0) + math.pi
-                segs.append(replace(sg, turn=-sg.turn, course=_wrap1(course)))
+                segs.append(sg._replace(turn=-sg.turn, course=_wrap1(course)))
             elif sg.kind is Kind.SPIN:
-                segs.append(replace(sg, turn=-sg.turn))
+                segs.append(sg._replace(turn=-sg.turn))
             else:
-                segs.append(replace(sg, direction=-sg.direction, turn=-sg.turn))
+                segs.append(sg._replace(direction=-sg.direction, turn=-sg.turn))
         return replace(self, start=self.end.copy(), end=self.start.copy(), segments=tuple(segs))
 
     def pieces(self, step: float) -> list[tuple[int, NDArray[np.float64]]]:
@@ -282,7 +282,7 @@ def _advance1(p: tuple[float, ...], seg: Segment, f: float) -> tuple[float, floa
 
 
 def _scale(seg: Segment, f: float) -> Segment:
-    return replace(seg, length=seg.length * f, turn=seg.turn * f)
+    return seg._replace(length=seg.length * f, turn=seg.turn * f)
 
 
 def _advance(p0: NDArray[np.float64], seg: Segment, frac: NDArray[np.float64]) -> NDArray:

@@ -16,8 +16,9 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from pathviz._collide import BOUNDS
 from pathviz.steering._dubins_words import WORDS
-from pathviz.steering._fused import DUBINS, NO_PATH, REEDS_SHEPP, UNSURE, car_motion
+from pathviz.steering._fused import DUBINS, NO_PATH, OK, REEDS_SHEPP, UNSURE, car_motion
 from pathviz.steering._rs_words import PATTERNS, SIGNS
 from pathviz.steering.base import Kind, LocalPath, Segment
 
@@ -55,6 +56,7 @@ class CarStep:
         self.r = float(radius)
         self.resolution = float(resolution)
         self.rho = float(rho)
+        self._hit: Any = None
 
     def __call__(self, a: NDArray[np.float64], b: NDArray[np.float64], limit: float,
                  keep_start: bool) -> Step | None | Any:
@@ -66,19 +68,25 @@ class CarStep:
         return self.step(*got)
 
     def checked(self, a: NDArray[np.float64], b: NDArray[np.float64], limit: float,
-                keep_start: bool, first: int, whole: bool, kernel: tuple[Any, ...]
-                ) -> tuple[Step, int, int] | None | Any:
+                keep_start: bool, first: int, whole: bool, kernel: tuple[Any, ...],
+                hit_path: bool = True) -> tuple[Step, int, int] | None | Any:
         """:meth:`__call__` and the collision kernel's first hit on the poses to check, in one
         compiled call (:func:`pathviz._motion.step_first_hit`; ``kernel`` is the checker's
-        arguments): the step, the hit's index (from ``first``) and code."""
-        from pathviz._motion import step_first_hit
+        arguments): the step, the hit's index (from ``first``) and code. Without ``hit_path``
+        the step of a motion that hits something has None for its path (not built).
 
-        *got, index, code = step_first_hit(
-            self.model, np.ascontiguousarray(a[:3], dtype=np.float64),
-            np.ascontiguousarray(b[:3], dtype=np.float64), self.r, float(limit), keep_start,
-            self.resolution, self.rho, first, whole, *kernel)
-        step = self.step(*got)
-        return step if step is None or step is UNDECIDED else (step, int(index), int(code))
+        ``a`` and ``b`` are contiguous (3,) float arrays (a tree's rows, a sample), passed as
+        they are: this is the tree planners' inner loop, and a conversion costs a microsecond."""
+        if self._hit is None:
+            from pathviz._motion import step_first_hit  # not at import: _motion needs steering
+
+            self._hit = step_first_hit
+        got = self._hit(self.model, a, b, self.r, limit, keep_start, self.resolution, self.rho,
+                        first, whole, *kernel)
+        if not hit_path and got[11] >= BOUNDS and got[0] == OK:  # an obstacle or the bounds
+            return (None, got[3], got[9]), got[10], got[11]
+        step = self.step(*got[:10])
+        return step if step is None or step is UNDECIDED else (step, got[10], got[11])
 
     def step(self, status: int, code: int, v_pos: bool, reached: bool, segs: NDArray[np.float64],
              _k: int, start: NDArray[np.float64], end: NDArray[np.float64],
@@ -89,8 +97,8 @@ class CarStep:
         if status == NO_PATH:
             return None
         word = WORDS[code] if self.model == DUBINS else _rs_word(code, bool(v_pos))
-        parts = tuple(Segment(_KINDS[int(k)], length, int(d), turn)
-                      for k, length, d, turn in segs.tolist())
+        parts = tuple([Segment(_KINDS[int(k)], length, int(d), turn)
+                       for k, length, d, turn in segs.tolist()])
         path = LocalPath(start, end, parts, 0.0, self.r, word)
         object.__setattr__(path, "_cache", starts)
         return path, bool(reached), poses

@@ -77,8 +77,8 @@ class Job:
     params: dict[str, Any]
     seed: int
 
-    def events(self, term: Termination | None = None) -> Any:
-        return plan(self.scenario, self.planner, self.params, self.seed, term)
+    def events(self, term: Termination | None = None, detail: bool = True) -> Any:
+        return plan(self.scenario, self.planner, self.params, self.seed, term, detail)
 
 
 def prepare(body: PlanSettings, settings: Any, max_seconds: float | None = None) -> Job:
@@ -100,7 +100,7 @@ def plan_once(job: Job, term: Termination, include_tree: bool = False,
               gate: ComputeGate | None = None) -> dict[str, Any]:
     """Run ``job`` to its end (blocking) and summarise it as a PlanResponse body."""
     try:
-        events = job.events(term)
+        events = job.events(term, detail=include_tree)  # no tree asked: no search to draw
         pulled = gate.gated(events, stop=term.cancel.is_set) if gate else events
         result = collect(iter(pulled), keep=include_tree,
                          max_kept=MAX_TREE_EVENTS)
