@@ -31,3 +31,5 @@ def test_k_nearest_matches_brute_force(name, into, compiled):
             ref = metric(q, pts)
             assert np.allclose(np.sort(ref)[:k], dist, rtol=1e-12, atol=1e-12)
             assert np.allclose(ref[idx], dist, rtol=1e-12, atol=1e-12)
+            if k == 1:  # the one-nearest query of every tree step: the same answer
+                assert nn.nearest(q) == (int(idx[0]), float(dist[0]))

@@ -9,6 +9,7 @@ smallest bounds, and then only for those whose bound can still beat the k-th bes
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import Protocol
 
 import numpy as np
 from numpy.typing import NDArray
@@ -16,9 +17,19 @@ from numpy.typing import NDArray
 __all__ = ["LinearNeighbors"]
 
 Metric = Callable[[NDArray[np.float64], NDArray[np.float64]], NDArray[np.float64]]
-# A compiled search: (query, poses, count, k) -> (indices, distances), closest first.
-Search = Callable[[NDArray[np.float64], NDArray[np.float64], int, int],
-                  tuple[NDArray[np.int64], NDArray[np.float64]]]
+
+
+class Search(Protocol):
+    """A model's compiled search (:meth:`pathviz.models.base.RobotModel.searcher`)."""
+
+    def __call__(self, q: NDArray[np.float64], pts: NDArray[np.float64], n: int, k: int
+                 ) -> tuple[NDArray[np.int64], NDArray[np.float64]]:
+        """The ``k`` poses among ``pts[:n]`` nearest to ``q``: (indices, distances), closest
+        first."""
+
+    def nearest(self, q: NDArray[np.float64], pts: NDArray[np.float64], n: int
+                ) -> tuple[int, float]:
+        """The first answer of ``k = 1`` (n >= 1), as plain numbers."""
 
 _BLOCK = 64
 
@@ -55,6 +66,8 @@ class LinearNeighbors:
         return self.poses[: self.size]
 
     def nearest(self, q: NDArray[np.float64]) -> tuple[int, float]:
+        if self.search is not None and self.size:
+            return self.search.nearest(q, self.poses, self.size)
         idx, dist = self.k_nearest(q, 1)
         return int(idx[0]), float(dist[0])
 

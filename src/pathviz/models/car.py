@@ -6,7 +6,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pathviz.models.base import Pose, Poses, RobotModel
-from pathviz.steering._nearest import DUBINS, REEDS_SHEPP, car_knn
+from pathviz.steering._nearest import DUBINS, REEDS_SHEPP, CompiledSearch
 from pathviz.steering.base import LocalPath
 from pathviz.steering.dubins import dubins_distance, dubins_lower_bound, dubins_path
 from pathviz.steering.reeds_shepp import (
@@ -27,13 +27,8 @@ class _Car(RobotModel):
         super().__init__(footprint, turning_radius)
         self.r = float(turning_radius)
 
-    def searcher(self, into: bool):  # type: ignore[no-untyped-def]
-        word, r = self.word, self.r
-
-        def search(q, pts, n, k):  # type: ignore[no-untyped-def]
-            return car_knn(word, q, pts, n, r, k, into)
-
-        return search
+    def searcher(self, into: bool) -> CompiledSearch:
+        return CompiledSearch(self.word, self.r, into)
 
 
 class DubinsCar(_Car):

@@ -9,7 +9,7 @@ from numpy.typing import NDArray
 
 from pathviz.geometry.angles import angle_diff
 from pathviz.models.base import Pose, Poses, RobotModel
-from pathviz.steering._nearest import HOLONOMIC, car_knn
+from pathviz.steering._nearest import HOLONOMIC, CompiledSearch
 from pathviz.steering.base import Kind, LocalPath, Segment, reaching
 
 __all__ = ["Holonomic"]
@@ -24,13 +24,8 @@ class Holonomic(RobotModel):
 
     name = "holonomic"
 
-    def searcher(self, into: bool):  # type: ignore[no-untyped-def]
-        w = self.rho
-
-        def search(q, pts, n, k):  # type: ignore[no-untyped-def]
-            return car_knn(HOLONOMIC, q, pts, n, w, k, into)  # a metric: direction is moot
-
-        return search
+    def searcher(self, into: bool) -> CompiledSearch:
+        return CompiledSearch(HOLONOMIC, self.rho, into)  # a metric: the direction is moot
 
     def distance(self, a: Pose, b: Poses) -> NDArray[np.float64]:
         dxy = np.hypot(b[:, 0] - a[0], b[:, 1] - a[1])

@@ -16,7 +16,7 @@ from pathviz.steering._dubins_words import dubins_solve
 from pathviz.steering._jit import jit, local_goal, wrap_pi
 from pathviz.steering._rs_words import rs_solve
 
-__all__ = ["car_knn", "DUBINS", "REEDS_SHEPP", "HOLONOMIC"]
+__all__ = ["car_knn", "CompiledSearch", "DUBINS", "REEDS_SHEPP", "HOLONOMIC"]
 
 DUBINS = 0
 REEDS_SHEPP = 1
@@ -77,3 +77,25 @@ def car_knn(word: int, q: NDArray[np.float64], pts: NDArray[np.float64], n: int,
     found = _knn(word, np.ascontiguousarray(q[:3], dtype=np.float64), pts, n, radius, k, into,
                  idx, dist)
     return idx[:found], dist[:found]
+
+
+class CompiledSearch:
+    """A model's compiled search (``word``, ``radius`` as in :func:`car_knn`, one direction):
+    called as ``(q, pts, n, k)`` for the k nearest; :meth:`nearest` for the one nearest, the
+    tree planners' query of every step, without allocating its answer."""
+
+    def __init__(self, word: int, radius: float, into: bool) -> None:
+        self.word, self.radius, self.into = word, float(radius), into
+        self._idx = np.empty(1, dtype=np.int64)
+        self._dist = np.empty(1)
+
+    def __call__(self, q: NDArray[np.float64], pts: NDArray[np.float64], n: int, k: int
+                 ) -> tuple[NDArray[np.int64], NDArray[np.float64]]:
+        return car_knn(self.word, q, pts, n, self.radius, k, self.into)
+
+    def nearest(self, q: NDArray[np.float64], pts: NDArray[np.float64], n: int
+                ) -> tuple[int, float]:
+        """Index and distance of the pose among ``pts[:n]`` (n >= 1) nearest to ``q``, a
+        contiguous float pose (a sample or a tree's row): the first answer of ``k = 1``."""
+        _knn(self.word, q, pts, n, self.radius, 1, self.into, self._idx, self._dist)
+        return int(self._idx[0]), float(self._dist[0])
