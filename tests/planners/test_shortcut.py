@@ -33,6 +33,10 @@ class Space:
         self.checked += 1
         return None
 
+    def steer_checked(self, a, b):  # what the planning space gives: the motion and its hit
+        path = self.steer(a, b)
+        return path, self.check_motion(path)
+
 
 def chain(points):
     pts = [np.array([x, y, 0.0]) for x, y in points]

@@ -200,11 +200,11 @@ def shortcut(space: PlanningSpace, paths: list[LocalPath], max_tries: int = 300,
             if tries >= max_tries or stop():
                 break
             tries += 1
-            cand = space.steer(points[i], points[j])
-            if cand is None or cand.cost >= costs[j] - costs[i] - 1e-9:
+            got = space.steer_checked(points[i], points[j])  # a car's: one compiled call
+            if got is None or got[0].cost >= costs[j] - costs[i] - 1e-9:
                 continue
-            if space.check_motion(cand) is None:
-                j_next, best = j, cand
+            if got[1] is None:
+                j_next, best = j, got[0]
                 break
         out.append(best)
         i = j_next
