@@ -10,9 +10,11 @@ corridor). OMPL runs as benchmarks/ompl_harness.py describes (a careful Python u
 checker, whose cost per call is printed; default settings), timed over ``solve()``; its set-up
 (the prepared union of the obstacles, once per scene, plus ``SimpleSetup.setup()``) is shown apart.
 
-pathviz runs with its default parameters and is timed twice per run: *with set-up* is what a user
-waits for on a scene seen for the first time (the set-up cache emptied first): reading the
-scenario, building the run (``pathviz.run.setup``) and planning; *plan* is the run alone. Each
+pathviz runs with its default parameters, as a REST request without the tree or ``pathviz plan``
+without a picture runs (no detail events: ``setup(..., detail=False)``), and is timed twice per
+run: *with set-up* is what a user waits for on a scene seen for the first time (the set-up cache
+emptied first): reading the scenario, building the run (``pathviz.run.setup``) and planning,
+shortcutting included; *plan* is the run alone. Each
 pathviz path must pass the independent check of tests/pathcheck.py; a path that fails counts as a
 failure ('inv'), as does an OMPL path that pathviz's checker rejects (OMPL checks motions at its
 default resolution, 1 % of the space's extent, coarser than pathviz's guarantee); since that can
@@ -86,8 +88,7 @@ def run_pathviz(sc: Scenario, planner: str, seed: int, limit: float) -> tuple[bo
     forget_setups()
     t0 = time.perf_counter()
     scenario = parse_scenario(data)
-    s = setup(scenario, planner, {"time_limit": limit}, seed, detail=False)  # as REST without
-    # the tree and the CLI without a picture run
+    s = setup(scenario, planner, {"time_limit": limit}, seed, detail=False)
     t1 = time.perf_counter()
     r = collect(run_setup(s))
     t2 = time.perf_counter()
