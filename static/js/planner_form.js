@@ -40,7 +40,8 @@ function choiceField(p, value, onChange) {
 
 /**
  * Defaults of `planner` overridden by the values in `params` that it declares and accepts: a value
- * outside its range (another planner's parameter of the same name, e.g. a cell size) is not kept.
+ * outside its range (another planner's parameter of the same name, e.g. a cell size) is not kept,
+ * nor is an empty ("auto") one where this planner's parameter has a default of its own.
  */
 export function paramsFor(planner, params = {}) {
   const out = {};
@@ -60,6 +61,7 @@ export function chosen(planner, params = {}) {
 }
 
 function accepts(p, v) {
+  if (v === null) return p.default === null; // "auto" only where the server chooses a value
   if (typeof v !== "number") return true;
   return (p.min === null || p.min === undefined || v >= p.min) && (p.max === null || p.max === undefined || v <= p.max);
 }
