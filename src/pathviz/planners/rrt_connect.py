@@ -24,12 +24,13 @@ def connect_range(model: str, turning_radius: float | None) -> float:
     Reeds-Shepp car that turns tighter (at most about 115 degrees of turn per step).
 
     Its connect step chains steps towards the other tree; for a car that turns tightly a long
-    step towards a pose beside or behind it loops round and hits a wall. On the benchmark scenes
-    of cars with a 3 m turning radius (benchmarks/bench_ompl.py's, 40 seeds, set-up included),
-    6 m steps took 0.82 of the mean time of 8 m steps in the twisting corridor, 0.78 in the
-    Reeds-Shepp maze, 0.93 in the 400-polygon forest and 0.99 in the 100-polygon one. Holonomic
-    robots were faster with 8 m (the bug trap, 10 seeds: 4.3 ms against 6.5), and so were the
-    open scenes of cars with a 4 m radius.
+    step towards a pose beside or behind it loops round and hits a wall. benchmarks/
+    bench_range.py (40 seeds, set-up included) measured the mean time of 6 m steps against 8 m
+    for the cars of radius 3 m: 0.71 in the Reeds-Shepp maze, 0.81 in the twisting corridor,
+    0.93 and 0.97 in the forests of 400 and 100 polygons (the medians: 0.84, 1.13, 0.89, 1.08;
+    a seed may take five times another). For the cars of radius 4 m shorter steps were faster in
+    the dead end and slower in the open scenes; for holonomic robots 6 m was mixed (0.60 of the
+    time in the quadtree passage, 1.30 in the bug trap), so they keep 8 m.
     """
     r = turning_radius
     return min(RANGE.default, 2.0 * r) if model in ("dubins", "reeds_shepp") and r else \
