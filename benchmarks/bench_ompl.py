@@ -33,6 +33,7 @@ import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from ompl import util as ou
 from ompl_harness import OmplScene
@@ -81,14 +82,15 @@ def scenes(names: list[str] | None) -> list[Scenario]:
     return [s for s in out if names is None or s.name in names]
 
 
-def run_pathviz(sc: Scenario, planner: str, seed: int, limit: float) -> tuple[bool, bool, float,
-                                                                               float, float]:
-    """A first run on a fresh scene: (valid, invalid, with set-up s, plan s, length)."""
+def run_pathviz(sc: Scenario, planner: str, seed: int, limit: float,
+                params: dict[str, Any] | None = None) -> tuple[bool, bool, float, float, float]:
+    """A first run on a fresh scene: (valid, invalid, with set-up s, plan s, length); ``params``
+    beside the time limit (default: none)."""
     data = sc.model_dump(mode="json", exclude_none=True)
     forget_setups()
     t0 = time.perf_counter()
     scenario = parse_scenario(data)
-    s = setup(scenario, planner, {"time_limit": limit}, seed, detail=False)
+    s = setup(scenario, planner, {**(params or {}), "time_limit": limit}, seed, detail=False)
     t1 = time.perf_counter()
     r = collect(run_setup(s))
     t2 = time.perf_counter()

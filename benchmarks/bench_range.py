@@ -17,28 +17,23 @@ from __future__ import annotations
 import argparse
 import statistics
 import sys
-import time
 
-from bench_ompl import MODELS, scenes
+from bench_ompl import MODELS, run_pathviz, scenes
 
 from pathviz.planners.rrt_connect import connect_range
-from pathviz.run import collect, run_setup, setup, warm_up
-from pathviz.scenario import Scenario, parse_scenario
-from pathviz.setup_cache import forget_setups
+from pathviz.run import warm_up
+from pathviz.scenario import Scenario
 
 PEER = 8.0
 
 
 def times(sc: Scenario, rng: float | None, seeds: int, limit: float) -> list[float]:
-    data = sc.model_dump(mode="json", exclude_none=True)
+    """Each seed's time with set-up (ms) as bench_ompl takes it; a run without a valid path
+    counts as the limit."""
     out = []
     for seed in range(seeds):
-        forget_setups()
-        t0 = time.perf_counter()
-        s = setup(parse_scenario(data), "rrt-connect", {"time_limit": limit, "range": rng}, seed,
-                  detail=False)
-        r = collect(run_setup(s))
-        out.append((time.perf_counter() - t0) * 1e3 if r.solved else limit * 1e3)
+        valid, _, with_setup, _, _ = run_pathviz(sc, "rrt-connect", seed, limit, {"range": rng})
+        out.append((with_setup if valid else limit) * 1e3)
     return out
 
 

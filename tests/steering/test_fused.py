@@ -16,7 +16,7 @@ from hypothesis import strategies as st
 from helpers import box, scene
 from pathviz.run import collect, run_setup, setup, warm_up
 from pathviz.scenario import load_example
-from pathviz.steering._fused import DUBINS, REEDS_SHEPP
+from pathviz.steering._fused import DUBINS, REEDS_SHEPP, car_motion
 from pathviz.steering.dubins import dubins_path
 from pathviz.steering.fused import UNDECIDED, CarStep
 from pathviz.steering.reeds_shepp import reeds_shepp_path
@@ -52,7 +52,8 @@ def test_the_step_is_steer_cut_and_sample(model, a, b, r, limit, keep_start, res
         b = a.copy()
     elif kind == "ahead":           # on the start's line, same heading: the straight-line case
         b = a + np.array([np.cos(a[2]), np.sin(a[2]), 0.0]) * abs(b[0])
-    got = CarStep(model, r, res, rho)(a, b, limit, keep_start)
+    got = CarStep(model, r, res, rho).step(*car_motion(model, a, b, r, limit, keep_start, res,
+                                                      rho))
     if got is UNDECIDED:
         return
     want = unfused(model, a, b, r, limit, keep_start)

@@ -11,7 +11,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pathviz.collision import Collision
-from pathviz.events import EdgeRejected, Event, NodeAdded, SolutionFound, TreeId
+from pathviz.events import EdgeRejected, Event, NodeAdded, SampleDrawn, SolutionFound, TreeId
 from pathviz.params import Param, resolve
 from pathviz.planners.propagation import propagate
 from pathviz.planners.tree import Tree
@@ -156,9 +156,7 @@ class Planner(ABC):
             return Extend.TRAPPED, -1
         path, reached, hit = step
         if hit is not None:
-            if self.detail:  # then the path was built
-                assert path is not None
-                yield self.rejected(space, tree, near, path, hit)
+            yield from self.reject(space, tree.id, near, path, hit)
             return Extend.TRAPPED, -1
         assert path is not None
         new_pose = path.end if tree.forward else path.start
@@ -173,11 +171,27 @@ class Planner(ABC):
         """The local path between ``node`` and ``q`` in the direction ``tree`` grows."""
         return space.steer(tree.pose(node), q) if tree.forward else space.steer(q, tree.pose(node))
 
-    @staticmethod
-    def rejected(space: PlanningSpace, tree: Tree, node: int, path: LocalPath, hit: Collision,
-                 b: int | None = None) -> EdgeRejected:
-        where = space.last_motion[hit.index] if space.last_motion is not None else path.end
-        return EdgeRejected(tree.id, node, path, where, hit.obstacle, b)
+    def drawn(self, q: NDArray[np.float64], free: bool | None = None
+              ) -> Generator[Event, None, None]:
+        """This iteration's sample as an event, when the run shows its :attr:`detail`."""
+        if self.detail:
+            yield SampleDrawn(self.iterations, q, free)
+
+    def reject(self, space: PlanningSpace, tree: TreeId, a: int, path: LocalPath | None,
+               hit: Collision, b: int | None = None) -> Generator[Event, None, None]:
+        """The motion from node ``a`` that collided at ``hit`` as an event, when the run shows
+        its :attr:`detail` (``path`` is then built; without detail it may be None)."""
+        if self.detail:
+            assert path is not None
+            yield rejection(space, tree, a, path, hit, b)
+
+
+def rejection(space: PlanningSpace, tree: TreeId, a: int, path: LocalPath, hit: Collision,
+              b: int | None = None) -> EdgeRejected:
+    """The :class:`EdgeRejected` of ``path`` from node ``a`` (to ``b``): ``where`` is the
+    colliding sample of the space's last checked motion."""
+    where = space.last_motion[hit.index] if space.last_motion is not None else path.end
+    return EdgeRejected(tree, a, path, where, hit.obstacle, b)
 
 
 def shortcut(space: PlanningSpace, paths: list[LocalPath], max_tries: int = 300,

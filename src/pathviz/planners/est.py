@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from pathviz.events import NodeExpanded, SampleDrawn, TreeId, TreesConnected
+from pathviz.events import NodeExpanded, TreeId, TreesConnected
 from pathviz.params import Param
 from pathviz.planners.base import COMMON_PARAMS, RANGE, Extend, Planner, Solve, add_root, tree_for
 from pathviz.planners.propagation import GOAL_TOLERANCE, bridge, link, to_goal
@@ -74,8 +74,7 @@ class EST(Planner):
             i, weight = d.choose(space.rng)
             yield NodeExpanded(t.id, i, weight)
             q = space.sample_near(t.pose(i), self.p["range"])
-            if self.detail:
-                yield SampleDrawn(self.iterations, q)
+            yield from self.drawn(q)
             result, new = yield from self.extend(space, t, q, near=i)
             if result is not Extend.TRAPPED:
                 d.add(t, new)
@@ -111,8 +110,7 @@ class EST(Planner):
             return None
         hit = space.check_motion(path)
         if hit is not None:
-            if self.detail:
-                yield self.rejected(space, t, new, path, hit, b=None if target < 0 else target)
+            yield from self.reject(space, t.id, new, path, hit, None if target < 0 else target)
             return None
         self.edges += 1
         if len(trees) == 1:

@@ -188,8 +188,7 @@ class HybridAStar(Planner):
             return None
         hit = space.check_motion(path)
         if hit is not None:
-            if self.detail:
-                yield self.rejected(space, tree, node, path, hit)
+            yield from self.reject(space, tree.id, node, path, hit)
             return None
         new = tree.add(path.end, node, path)
         self.g.append(g)
@@ -216,8 +215,7 @@ class HybridAStar(Planner):
             return None
         hit = space.check_motion(path)
         if hit is not None:
-            if self.detail:
-                yield self.rejected(space, tree, node, path, hit)
+            yield from self.reject(space, tree.id, node, path, hit)
             return None
         end = goal if space.exact_steering else path.end  # the trailer: its arrival angle
         new = tree.add(end, node, path)

@@ -28,7 +28,7 @@ from collections.abc import Generator
 
 import numpy as np
 
-from pathviz.events import Event, NodeAdded, NodeExpanded, SampleDrawn, TreeId
+from pathviz.events import Event, NodeAdded, NodeExpanded, TreeId
 from pathviz.params import Param
 from pathviz.planners.base import COMMON_PARAMS, RANGE, Planner, Solve, add_root, tree_for
 from pathviz.planners.tree import Tree
@@ -135,8 +135,8 @@ class KPIECE(Planner):
             yield NodeExpanded(tree.id, node, importance)
             to_goal = space.rng.random() < self.p["goal_bias"]
             q = problem.goal if to_goal else space.sample_near(tree.pose(node), self.p["range"])
-            if not to_goal and self.detail:
-                yield SampleDrawn(self.iterations, q)
+            if not to_goal:
+                yield from self.drawn(q)
             new = yield from self.expand(space, node, q)
             if new is None:
                 self.grid.score[c] *= 0.5
@@ -161,8 +161,7 @@ class KPIECE(Planner):
             return None
         path, _, hit = step
         if hit is not None:
-            if self.detail:
-                yield self.rejected(space, tree, node, path, hit)
+            yield from self.reject(space, tree.id, node, path, hit)
             part = self.free_part(space, path, hit.index)
             if part is None:
                 return None
@@ -196,8 +195,7 @@ class KPIECE(Planner):
             return None
         to, _, hit = step
         if hit is not None:
-            if self.detail:
-                yield self.rejected(space, tree, new, to, hit)
+            yield from self.reject(space, tree.id, new, to, hit)
             return None
         self.edges += 1
         return tree.paths_from_root(new) + [to]

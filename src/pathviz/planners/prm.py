@@ -18,11 +18,10 @@ from collections.abc import Generator
 import numpy as np
 from numpy.typing import NDArray
 
-from pathviz.collision import Collision
-from pathviz.events import EdgeAdded, EdgeRejected, Event, NodeAdded, SampleDrawn, TreeId
+from pathviz.events import EdgeAdded, Event, NodeAdded, TreeId
 from pathviz.neighbors import LinearNeighbors
 from pathviz.params import Param
-from pathviz.planners.base import COMMON_PARAMS, Planner, Solve
+from pathviz.planners.base import COMMON_PARAMS, Planner, Solve, rejection
 from pathviz.problem import Problem, Termination
 from pathviz.space import PlanningSpace
 from pathviz.steering.base import LocalPath
@@ -130,8 +129,7 @@ class PRM(Planner):
             if halt():
                 return
             self.iterations += 1
-            if self.detail:
-                yield SampleDrawn(self.iterations, pose, True)
+            yield from self.drawn(pose, True)
             i = rm.add(pose)
             self.nodes += 1
             yield NodeAdded(TreeId.ROADMAP, i, pose)
@@ -163,8 +161,7 @@ class PRM(Planner):
             return False
         path, hit = got
         if hit is not None:
-            if self.detail:
-                yield _rejection(space, TreeId.ROADMAP, a, b, path, hit)
+            yield from self.reject(space, TreeId.ROADMAP, a, path, hit, b)
             return False
         rm.link(a, b, path)
         self.edges += 1
@@ -215,7 +212,7 @@ class PRM(Planner):
             memo[j] = path if path is not None and hit is None else None
             if report and path is not None:
                 yield (EdgeAdded(tree, *ends, path) if hit is None
-                       else _rejection(space, tree, *ends, path, hit))
+                       else rejection(space, tree, ends[0], path, hit, ends[1]))
         return {j: p for j, p in memo.items() if p is not None}
 
     @staticmethod
@@ -264,9 +261,3 @@ class PRM(Planner):
         while parent[ids[-1]] >= 0:
             ids.append(parent[ids[-1]])
         return ids[::-1]
-
-
-def _rejection(space: PlanningSpace, tree: TreeId, a: int, b: int, path: LocalPath,
-               hit: Collision) -> EdgeRejected:
-    where = space.last_motion[hit.index] if space.last_motion is not None else path.end
-    return EdgeRejected(tree, a, path, where, hit.obstacle, b)

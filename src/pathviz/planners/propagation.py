@@ -68,8 +68,7 @@ def propagate(planner: Any, space: PlanningSpace, tree: Tree, near: int,
     assert best is not None
     hit = space.check_motion(best, free_end=not tree.forward)
     if hit is not None:
-        if planner.detail:
-            yield planner.rejected(space, tree, near, best, hit)
+        yield from planner.reject(space, tree.id, near, best, hit)
         return -1
     new_pose = best.end if tree.forward else best.start
     new = tree.add(new_pose, near, best)
@@ -92,8 +91,7 @@ def to_goal(planner: Any, space: PlanningSpace, tree: Tree, node: int,
         return None
     hit = space.check_motion(path)
     if hit is not None:
-        if planner.detail:
-            yield planner.rejected(space, tree, node, path, hit)
+        yield from planner.reject(space, tree.id, node, path, hit)
         return None
     new = tree.add(path.end, node, path)
     planner.nodes += 1

@@ -6,7 +6,7 @@ LaValle, "Rapidly-exploring random trees: a new tool for path planning", 1998; s
 
 from __future__ import annotations
 
-from pathviz.events import SampleDrawn, TreeId
+from pathviz.events import TreeId
 from pathviz.params import Param
 from pathviz.planners.base import COMMON_PARAMS, RANGE, Extend, Planner, Solve, add_root, tree_for
 from pathviz.planners.propagation import GOAL_TOLERANCE
@@ -34,8 +34,8 @@ class RRT(Planner):
             self.iterations += 1
             to_goal = space.rng.random() < bias
             q = problem.goal if to_goal else space.sample()
-            if not to_goal and self.detail:
-                yield SampleDrawn(self.iterations, q)
+            if not to_goal:
+                yield from self.drawn(q)
             result, new = yield from self.extend(space, tree, q)
             if not space.exact_steering:
                 # the trailer: each new node tries the goal region (module propagation)

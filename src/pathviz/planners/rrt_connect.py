@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from pathviz.events import SampleDrawn, TreeId, TreesConnected
+from pathviz.events import TreeId, TreesConnected
 from pathviz.planners.base import COMMON_PARAMS, RANGE, Extend, Planner, Solve, add_root, tree_for
 from pathviz.planners.propagation import GOAL_TOLERANCE, bridge, link, to_goal
 from pathviz.planners.tree import Tree, join
@@ -59,8 +59,7 @@ class RRTConnect(Planner):
         while self.stop_reason(term) is None:
             self.iterations += 1
             q = space.sample()
-            if self.detail:
-                yield SampleDrawn(self.iterations, q)
+            yield from self.drawn(q)
             result, new = yield from self.extend(space, a, q)
             if result is not Extend.TRAPPED:
                 if not space.exact_steering and a.forward:  # the trailer: try the goal region
@@ -91,9 +90,7 @@ class RRTConnect(Planner):
                 hit = None if path is None else space.check_motion(path)
             if fits:  # within the range: the join is the motion (its path unbuilt if it hits)
                 if hit is not None:
-                    if self.detail:  # then the path was built
-                        assert path is not None
-                        yield self.rejected(space, tree, near, path, hit, b=target)
+                    yield from self.reject(space, tree.id, near, path, hit, b=target)
                     return None
                 assert path is not None
                 self.edges += 1

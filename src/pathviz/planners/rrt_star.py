@@ -36,7 +36,7 @@ from collections.abc import Generator
 import numpy as np
 from numpy.typing import NDArray
 
-from pathviz.events import CostImproved, Event, NodeAdded, Rewired, SampleDrawn, TreeId
+from pathviz.events import CostImproved, Event, NodeAdded, Rewired, TreeId
 from pathviz.params import Param
 from pathviz.planners.base import COMMON_PARAMS, RANGE, Planner, Solve, add_root, tree_for
 from pathviz.planners.tree import Tree
@@ -114,8 +114,8 @@ class RRTStar(Planner):
             to_goal = best_end is None and space.rng.random() < self.p["goal_bias"]
             q = (goal if to_goal else space.sample_informed(problem.start, goal, best)
                  if self.p["informed"] and best_end is not None else space.sample())
-            if not to_goal and self.detail:
-                yield SampleDrawn(self.iterations, q)
+            if not to_goal:
+                yield from self.drawn(q)
             new = yield from self.grow(space, q, k_rrt)
             if new is None:
                 continue
@@ -154,8 +154,7 @@ class RRTStar(Planner):
             path = path.prefix(self.p["range"])
         hit = space.check_motion(path)
         if hit is not None:
-            if self.detail:
-                yield self.rejected(space, tree, near, path, hit)
+            yield from self.reject(space, tree.id, near, path, hit)
             return None
         pose = path.end
         k = min(len(tree), math.ceil(k_rrt * math.log(len(tree) + 1)))

@@ -1,10 +1,12 @@
-"""One tree-extension step of a Dubins or Reeds-Shepp car, from the compiled :func:`car_motion`.
+"""One tree-extension step of a Dubins or Reeds-Shepp car, from one compiled call.
 
-:class:`CarStep` returns what ``steer`` then ``prefix`` (or ``suffix``) then ``sample`` return,
-built from one compiled call: the :class:`~pathviz.steering.base.LocalPath` (with its segment
-starts already in place) and its sampled poses. Where the kernel cannot decide bit for bit what
-the Python code would (a heading miss at the edge of ``reaches_end``'s tolerance) it answers
-:data:`UNDECIDED` and the caller takes the Python route.
+:meth:`CarStep.checked` returns what ``steer`` then ``prefix`` (or ``suffix``) then ``sample``
+then the collision check return, from :func:`pathviz._motion.step_first_hit` (the compiled
+``car_motion`` of :mod:`pathviz.steering._fused` and the collision kernel): the
+:class:`~pathviz.steering.base.LocalPath` (with its segment starts already in place), its
+sampled poses and the first hit. Where the
+kernel cannot decide bit for bit what the Python code would (a heading miss at the edge of
+``reaches_end``'s tolerance) it answers :data:`UNDECIDED` and the caller takes the Python route.
 """
 
 from __future__ import annotations
@@ -18,14 +20,14 @@ from numpy.typing import NDArray
 
 from pathviz._collide import BOUNDS
 from pathviz.steering._dubins_words import WORDS
-from pathviz.steering._fused import DUBINS, NO_PATH, OK, REEDS_SHEPP, UNSURE, car_motion
+from pathviz.steering._fused import DUBINS, NO_PATH, OK, REEDS_SHEPP, UNSURE
 from pathviz.steering._rs_words import PATTERNS, SIGNS
 from pathviz.steering.base import Kind, LocalPath, Segment
 
 __all__ = ["CarStep", "UNDECIDED", "step_for"]
 
 UNDECIDED = object()
-"""What :meth:`CarStep.__call__` returns when the Python route must decide."""
+"""What :meth:`CarStep.step` returns when the Python route must decide."""
 _KINDS = (Kind.LEFT, Kind.RIGHT, Kind.STRAIGHT)
 _MODELS = {"dubins": DUBINS, "reeds_shepp": REEDS_SHEPP}
 _SWAP = {"L": "R", "R": "L", "S": "S"}
@@ -48,7 +50,7 @@ def _rs_word(code: int, v_pos: bool) -> str:
 
 
 class CarStep:
-    """Steer, cut and sample in one compiled call for one car model (``model`` a
+    """Steer, cut, sample and check in one compiled call for one car model (``model`` a
     :data:`~pathviz.steering._fused.DUBINS` or ``REEDS_SHEPP`` code)."""
 
     def __init__(self, model: int, radius: float, resolution: float, rho: float) -> None:
@@ -58,22 +60,15 @@ class CarStep:
         self.rho = float(rho)
         self._hit: Any = None
 
-    def __call__(self, a: NDArray[np.float64], b: NDArray[np.float64], limit: float,
-                 keep_start: bool) -> Step | None | Any:
-        """The path from ``a`` to ``b`` (None where steering gives none), cut to its first
-        ``limit`` of cost (``keep_start``) or its last; whether it was not cut; its samples."""
-        got = car_motion(self.model, np.ascontiguousarray(a[:3], dtype=np.float64),
-                         np.ascontiguousarray(b[:3], dtype=np.float64), self.r, float(limit),
-                         keep_start, self.resolution, self.rho)
-        return self.step(*got)
-
     def checked(self, a: NDArray[np.float64], b: NDArray[np.float64], limit: float,
                 keep_start: bool, first: int, whole: bool, kernel: tuple[Any, ...],
                 hit_path: bool = True) -> tuple[Step, int, int] | None | Any:
-        """:meth:`__call__` and the collision kernel's first hit on the poses to check, in one
-        compiled call (:func:`pathviz._motion.step_first_hit`; ``kernel`` is the checker's
-        arguments): the step, the hit's index (from ``first``) and code. Without ``hit_path``
-        the step of a motion that hits something has None for its path (not built).
+        """The step from ``a`` to ``b`` (None where steering gives none), cut to its first
+        ``limit`` of cost (``keep_start``) or its last: its path, whether it was not cut and its
+        samples; with the collision kernel's first hit on the poses to check (its index from
+        ``first``, and its code), in one compiled call (:func:`pathviz._motion.step_first_hit`;
+        ``kernel`` is the checker's arguments). Without ``hit_path`` the step of a motion that
+        hits something has None for its path (not built).
 
         ``a`` and ``b`` are contiguous (3,) float arrays (a tree's rows, a sample), passed as
         they are: this is the tree planners' inner loop, and a conversion costs a microsecond."""
@@ -91,7 +86,8 @@ class CarStep:
     def step(self, status: int, code: int, v_pos: bool, reached: bool, segs: NDArray[np.float64],
              _k: int, start: NDArray[np.float64], end: NDArray[np.float64],
              starts: NDArray[np.float64], poses: NDArray[np.float64]) -> Step | None | Any:
-        """The step :func:`car_motion`'s answer describes."""
+        """The step ``car_motion``'s answer describes (None: no path; :data:`UNDECIDED`:
+        the Python route decides)."""
         if status == UNSURE:
             return UNDECIDED
         if status == NO_PATH:
