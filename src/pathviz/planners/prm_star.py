@@ -90,3 +90,5 @@ class PRMStar(PRM):
             informed = ((problem.start, problem.goal, best_cost)
                         if self.p["informed"] and best is not None else None)
             yield from self._grow(space, term, informed, best is not None)
+            if best is not None and self.time_to_shorten(term):
+                return best  # the batch stopped for the shortcut: no search eats its time
